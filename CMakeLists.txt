@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(rheochaos VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Hydrodynamic model and DEM of frictional granular flow: rheological chaos")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+set(RHEOCHAOS_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(RHEOCHAOS_TOP_LEVEL ON)
+endif()
+option(RHEOCHAOS_BUILD_TESTS "Build the test suite" ${RHEOCHAOS_TOP_LEVEL})
+option(RHEOCHAOS_BUILD_BENCHMARKS "Build the benchmarks" ${RHEOCHAOS_TOP_LEVEL})
+option(RHEOCHAOS_BUILD_APPS "Build the rheochaos command-line tool" ON)
+option(RHEOCHAOS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+if(RHEOCHAOS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies: Debian 12 packages only (scripts/setup.sh installs them) ----
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED)
+find_package(FFTW3 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+find_package(OpenMP)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(RheochaosWarnings)
+
+# ---- version information recorded in every output file ----
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE RHEOCHAOS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT RHEOCHAOS_GIT_DESCRIBE)
+  set(RHEOCHAOS_GIT_DESCRIBE "unknown")
+endif()
+configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rheochaos/version.hpp @ONLY)
+
+add_subdirectory(src)
+if(RHEOCHAOS_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(RHEOCHAOS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(RHEOCHAOS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+add_executable(rheochaos_cli
+  main.cpp
+  cli_support.cpp
+  model_options.cpp
+  command_flowcurve.cpp
+  command_stability.cpp
+  command_phase_diagram.cpp)
+set_target_properties(rheochaos_cli PROPERTIES OUTPUT_NAME rheochaos)
+target_link_libraries(rheochaos_cli PRIVATE
+  rheochaos::rheochaos CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  rheochaos_warnings)

@@ -1,0 +1,59 @@
+#pragma once
+// Shared plumbing of the rheochaos subcommands: TOML config files, validators, output
+// directories, JSON printing and figure rendering. Only the apps parse text.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rheochaos::cli {
+
+// A subcommand and what running it does (returns the process exit code).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+using Registry = std::vector<Command>;
+
+// Exit codes: 0 success, 1 a computation failed, 2 bad input (usage, values, config).
+inline constexpr int exit_bad_input = 2;
+inline constexpr int exit_failure = 1;
+
+// Reads TOML with toml++ and hands CLI11 one item per key (tables are flattened, so a key may
+// sit in [model] or at the top; '_' and '-' are interchangeable), so that command-line flags
+// override the file and unknown keys are errors.
+class TomlConfig final : public CLI::Config {
+ public:
+  std::string to_config(const CLI::App*, bool, bool, std::string) const override;
+  std::vector<CLI::ConfigItem> from_config(std::istream& input) const override;
+};
+
+// Adds --config FILE, --json and --output DIR to a subcommand.
+struct CommonOptions {
+  bool json = false;
+  std::string output_dir;
+};
+void add_common_options(CLI::App& app, CommonOptions& options);
+
+// Rejects NaN and ±inf with a message naming the value.
+extern const CLI::Validator Finite;
+
+// Creates the directory if needed; throws std::runtime_error naming it if impossible.
+std::filesystem::path prepare_output_dir(const std::string& dir);
+
+void print_json(const nlohmann::json& value);
+// A finite double, or null for NaN/inf/absent.
+nlohmann::json number_or_null(double value);
+nlohmann::json number_or_null(const std::optional<double>& value);
+
+// Runs python/rheochaos_plot/<script> on a results directory with Debian's python3 (override
+// with RHEOCHAOS_PYTHON). Returns false, with a warning on stderr, if the figure could not be
+// made; the CSV data are complete either way.
+bool render_figure(const std::string& script, const std::filesystem::path& results_dir);
+
+}  // namespace rheochaos::cli

@@ -1,0 +1,110 @@
+// rheochaos flowcurve: γ̇(σ) at one packing fraction, with the windows where stationary flow
+// is unstable (dγ̇/dσ < 0) and where the jammed state is stable (γ̇ < 0).
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "model_options.hpp"
+#include "rheochaos/analysis/critical_points.hpp"
+#include "rheochaos/analysis/phase_diagram.hpp"
+#include "rheochaos/io/csv_writer.hpp"
+#include "sampling.hpp"
+
+namespace rheochaos::cli {
+namespace {
+
+struct FlowCurveOptions {
+  CommonOptions common;
+  ModelOptions model;
+  double phi = analysis::path1_phi;
+  double sigma_min = 1e-3;
+  double sigma_max = 2.0;
+  int points = 200;
+  std::string spacing = "log";
+};
+
+nlohmann::json interval_json(const std::optional<model::Interval>& i) {
+  if (!i) return nullptr;
+  return nlohmann::json::array({i->lo, i->hi});
+}
+
+int run(const FlowCurveOptions& o) {
+  const auto params = o.model.build();
+  const auto fc = params.flow_curve(o.phi);
+  const auto sigmas = sample_range("sigma", o.sigma_min, o.sigma_max, o.points, o.spacing == "log");
+  if (o.sigma_min <= 0) throw std::invalid_argument("sigma min = " + model::format_value(o.sigma_min) + " must be > 0");
+  const auto bounds = analysis::phase_boundaries(params, o.phi);
+
+  struct Row {
+    double sigma, gdot, gdot0, slope;
+    std::string regime;
+  };
+  std::vector<Row> rows;
+  for (double sigma : sigmas) {
+    rows.push_back({sigma, fc.strain_rate(sigma), fc.frictionless_strain_rate(sigma),
+                    fc.strain_rate_slope(sigma),
+                    std::string(analysis::to_string(analysis::classify(params, o.phi, sigma)))});
+  }
+
+  if (!o.common.output_dir.empty()) {
+    const auto dir = prepare_output_dir(o.common.output_dir);
+    auto meta = io::provenance();
+    meta.emplace_back("command", "flowcurve");
+    meta.emplace_back("phi", model::format_value(o.phi));
+    meta.emplace_back("a", model::format_value(fc.a));
+    meta.emplace_back("model", params.description());
+    io::CsvWriter csv(dir / "flowcurve.csv", {"sigma", "gdot", "gdot0", "dgdot_dsigma", "regime"}, meta);
+    for (const auto& r : rows) csv.write_row({r.sigma, r.gdot, r.gdot0, r.slope}, r.regime);
+  }
+
+  if (o.common.json) {
+    nlohmann::json j;
+    j["phi"] = o.phi;
+    j["a"] = fc.a;
+    j["b"] = fc.b;
+    j["c"] = fc.c;
+    j["unstable_interval"] = interval_json(bounds.unstable_flow);
+    j["jammed_interval"] = interval_json(bounds.jammed);
+    j["time_dependent_interval"] = interval_json(bounds.time_dependent);
+    j["rows"] = nlohmann::json::array();
+    for (const auto& r : rows) {
+      j["rows"].push_back({{"sigma", r.sigma}, {"gdot", r.gdot}, {"gdot0", r.gdot0},
+                           {"dgdot_dsigma", r.slope}, {"regime", r.regime}});
+    }
+    print_json(j);
+    return 0;
+  }
+  std::printf("# flow curve at phi = %.6g: a = %.8g, b = %.6g, c = %.6g\n", o.phi, fc.a, fc.b, fc.c);
+  const auto describe = [](const char* what, const std::optional<model::Interval>& i) {
+    if (i) {
+      std::printf("# %s: %.8g < sigma < %.8g\n", what, i->lo, i->hi);
+    } else {
+      std::printf("# %s: none\n", what);
+    }
+  };
+  describe("dgdot/dsigma < 0 (flow unstable)", bounds.unstable_flow);
+  describe("gdot < 0 (jammed state stable)", bounds.jammed);
+  std::printf("%14s %14s %14s %14s  %s\n", "sigma", "gdot", "gdot0", "dgdot/dsigma", "regime");
+  for (const auto& r : rows) {
+    std::printf("%14.6e %14.6e %14.6e %14.6e  %s\n", r.sigma, r.gdot, r.gdot0, r.slope, r.regime.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_flowcurve(CLI::App& app, Registry& registry) {
+  auto options = std::make_shared<FlowCurveOptions>();
+  auto* sub = app.add_subcommand("flowcurve", "Flow curve gdot(sigma) at one packing fraction");
+  add_common_options(*sub, options->common);
+  add_model_options(*sub, options->model, /*with_gamma=*/false);
+  sub->add_option("--phi", options->phi, "Packing fraction")->check(Finite)->capture_default_str();
+  sub->add_option("--sigma-min", options->sigma_min, "Smallest stress")->check(Finite)->capture_default_str();
+  sub->add_option("--sigma-max", options->sigma_max, "Largest stress")->check(Finite)->capture_default_str();
+  sub->add_option("--points", options->points, "Number of stresses")->capture_default_str();
+  sub->add_option("--spacing", options->spacing, "log | linear")
+      ->check(CLI::IsMember({"log", "linear"}))->capture_default_str();
+  registry.push_back({sub, [options] { return run(*options); }});
+}
+
+}  // namespace rheochaos::cli

@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand lives in its own command_<name>.cpp and registers itself here.
+#include "cli_support.hpp"
+
+namespace rheochaos::cli {
+
+void register_flowcurve(CLI::App& app, Registry& registry);
+void register_stability(CLI::App& app, Registry& registry);
+void register_phase_diagram(CLI::App& app, Registry& registry);
+
+}  // namespace rheochaos::cli

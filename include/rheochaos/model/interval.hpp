@@ -1,0 +1,13 @@
+#pragma once
+
+namespace rheochaos::model {
+
+// A closed interval [lo, hi] of stresses, packing fractions or wavenumbers.
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  [[nodiscard]] bool contains(double x) const { return x >= lo && x <= hi; }
+  [[nodiscard]] double width() const { return hi - lo; }
+};
+
+}  // namespace rheochaos::model

@@ -1,0 +1,3 @@
+target_sources(rheochaos PRIVATE
+  csv_writer.cpp
+  numeric_table.cpp)

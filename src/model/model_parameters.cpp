@@ -1,0 +1,45 @@
+#include "rheochaos/model/model_parameters.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "rheochaos/model/validation.hpp"
+
+namespace rheochaos::model {
+
+FlowCurve ModelParameters::flow_curve(double phi) const {
+  return FlowCurve{packing_law->a(phi), b, c, negative_stress};
+}
+
+void ModelParameters::validate() const {
+  if (!packing_law) throw std::invalid_argument("no a(phi) law given");
+  FlowCurve{0.0, b, c, negative_stress}.validate();
+  require_positive("Gamma", Gamma);
+}
+
+std::string ModelParameters::description() const {
+  std::ostringstream out;
+  out.precision(17);
+  out << "b=" << b << ", c=" << c << ", Gamma=" << Gamma << ", a(phi): " << packing_law->description()
+      << ", negative stress: " << to_string(negative_stress)
+      << ", relaxation rate: " << to_string(relaxation_rate);
+  return out.str();
+}
+
+const char* to_string(NegativeStress n) {
+  switch (n) {
+    case NegativeStress::odd_extension: return "odd-extension";
+    case NegativeStress::reject: return "reject";
+  }
+  return "?";
+}
+
+const char* to_string(RelaxationRate r) {
+  switch (r) {
+    case RelaxationRate::literal: return "literal";
+    case RelaxationRate::absolute: return "absolute";
+  }
+  return "?";
+}
+
+}  // namespace rheochaos::model

@@ -1,0 +1,3 @@
+target_sources(rheochaos PRIVATE
+  gsl_roots.cpp
+  finite_difference_laplacian.cpp)

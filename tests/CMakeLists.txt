@@ -1,0 +1,19 @@
+# Tests at named levels (ctest -L unit|integration|convergence|validation).
+include(GoogleTest)
+
+# rheochaos_add_test(NAME LABEL source...)
+function(rheochaos_add_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE rheochaos::rheochaos rheochaos_test_support GTest::gtest_main
+                                        rheochaos_warnings)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(rheochaos_test_support INTERFACE)
+target_include_directories(rheochaos_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(rheochaos_test_support INTERFACE
+  RHEOCHAOS_CLI_PATH="$<TARGET_FILE:rheochaos_cli>"
+  RHEOCHAOS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_subdirectory(unit)
+add_subdirectory(integration)

@@ -1,0 +1,2 @@
+rheochaos_add_test(test_cli integration test_cli.cpp)
+add_dependencies(test_cli rheochaos_cli)

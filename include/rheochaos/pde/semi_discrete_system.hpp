@@ -1,0 +1,118 @@
+#pragma once
+// The semi-discrete σ–w model: the right-hand side, the implicit residual and their analytic
+// Jacobians, usable without any ODE library (CVODE and IDA wrap it; the tangent-linear
+// equations of a Lyapunov computation can use jacobian()).
+//
+// Continuum equations, written in the odd variable s (σ = s|s|, see NUMERICS.md):
+//   (a + 4c|s|³) ∂ₜs − ∂ₜw = ∂ᵧ²σ,    γ̇ = a s + c s|s|³ − w,    ∂ₜw = −R(γ̇)(w − bσ),
+// with R(γ̇) = γ̇/Γ (RelaxationRate::literal) or |γ̇|/Γ (absolute). The mass factor
+// a + 4c|s|³ ≥ a is bounded away from 0 for a > 0 (φ < φ_η); σ < 0 is evaluated with the odd
+// extension of the flow curve. NegativeStress::reject is enforced by the integrator (it stops at
+// the first zero crossing of σ); this class always evaluates the odd extension.
+//
+// Unknown vector u (size()): nodes in increasing y, each contributing s_j (unknown nodes only)
+// then w_j; for the plate condition the plate velocity V is the last entry. So s and w are
+// interleaved and every Jacobian of a finite-difference scheme is banded with small
+// bandwidth. Explicit form:
+//   ṡ_j = (Δσ_j + ẇ_j) / (a + 4c|s_j|³),   ẇ_j = −R(γ̇_j)(w_j − bσ_j),   V̇ = (σ₀ − σ(L))/M.
+// Implicit (residual) form, F(u, u̇) = 0:
+//   F_s = (a + 4c|s|³) ṡ − ẇ − Δσ,   F_w = ẇ + R(γ̇)(w − bσ),   F_V = V̇ − (σ₀ − σ(L))/M.
+//
+// Discrete flux balance (fd2, trapezoid weights): d/dt Σ_j ω_j γ̇_j equals the discrete
+// ∂ᵧσ(L) − ∂ᵧσ(0) exactly; for the plate, V(t) = Σ_j ω_j γ̇_j(t) is preserved.
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rheochaos/model/flow_curve.hpp"
+#include "rheochaos/model/model_parameters.hpp"
+#include "rheochaos/pde/discretisation.hpp"
+
+namespace rheochaos::pde {
+
+// Nodal fields of one state.
+struct Fields {
+  std::vector<double> sigma, w, gdot;  // at every node
+  double plate_velocity = 0.0;         // V (plate condition), else 0
+};
+
+// Not safe for concurrent calls on one object (it keeps work buffers); copy it per thread.
+class SemiDiscreteSystem {
+ public:
+  // fc: flow curve at the chosen φ; Gamma > 0; sigma0: the driving stress (walls, top, plate;
+  // ignored by the periodic rate condition). Throws std::invalid_argument for bad values.
+  SemiDiscreteSystem(model::FlowCurve fc, double Gamma, model::RelaxationRate relaxation,
+                     std::shared_ptr<const Discretisation> grid, double sigma0);
+
+  [[nodiscard]] int size() const { return size_; }
+  [[nodiscard]] const Discretisation& discretisation() const { return *grid_; }
+  [[nodiscard]] std::shared_ptr<const Discretisation> discretisation_ptr() const { return grid_; }
+  [[nodiscard]] const model::FlowCurve& flow_curve() const { return fc_; }
+  [[nodiscard]] double Gamma() const { return Gamma_; }
+  [[nodiscard]] double sigma0() const { return sigma0_; }
+  [[nodiscard]] model::RelaxationRate relaxation_rate() const { return relaxation_; }
+
+  // Index of s_j in u, or −1 if node j has no stress unknown.
+  [[nodiscard]] int s_index(int node) const { return s_index_[node]; }
+  [[nodiscard]] int w_index(int node) const { return w_index_[node]; }
+  // Index of V in u (plate), or −1.
+  [[nodiscard]] int plate_index() const { return plate_index_; }
+  // Per-unknown names "s[j]", "w[j]", "V" (for checkpoints and error messages).
+  [[nodiscard]] std::vector<std::string> unknown_names() const;
+
+  // Explicit right-hand side u̇ = f(u) (autonomous). Pointers to size() doubles.
+  void rhs(const double* u, double* udot) const;
+  // Implicit residual F(u, u̇).
+  void residual(const double* u, const double* udot, double* res) const;
+
+  // Structural nonzeros (row, col) of ∂f/∂u, shared by ∂F/∂u + c ∂F/∂u̇, fixed at construction.
+  [[nodiscard]] const std::vector<std::pair<int, int>>& jacobian_pattern() const { return pattern_; }
+  // Values of ∂f/∂u at u, in pattern order (values: jacobian_pattern().size() doubles).
+  void jacobian_values(const double* u, double* values) const;
+  // Values of ∂F/∂u + cj ∂F/∂u̇ at (u, u̇), in pattern order.
+  void residual_jacobian_values(const double* u, const double* udot, double cj,
+                                double* values) const;
+  // Band widths of the pattern (max row − col and col − row).
+  [[nodiscard]] int lower_bandwidth() const { return lower_; }
+  [[nodiscard]] int upper_bandwidth() const { return upper_; }
+
+  // Dense ∂f/∂u (for tests, small systems, tangent-linear dynamics).
+  [[nodiscard]] Eigen::MatrixXd jacobian(const std::vector<double>& u) const;
+
+  // State from nodal fields: sigma and w at every node (sigma at fixed/dependent nodes is
+  // ignored: it follows from the unknowns); V for the plate.
+  [[nodiscard]] std::vector<double> pack(const std::vector<double>& sigma,
+                                         const std::vector<double>& w,
+                                         double plate_velocity = 0.0) const;
+  [[nodiscard]] Fields fields(const std::vector<double>& u) const;
+  // Nodal stresses only (node_count() doubles).
+  void stresses(const double* u, double* sigma) const;
+  // ∫₀ᴸ γ̇ dy (quadrature): velocity of the top relative to the bottom (periodic: over a period).
+  [[nodiscard]] double integrated_strain_rate(const std::vector<double>& u) const;
+  // d/dt ∫γ̇ dy computed from the right-hand side (for flux-balance checks).
+  [[nodiscard]] double integrated_strain_rate_derivative(const std::vector<double>& u) const;
+
+  // Local model pieces (odd variable), public for reuse and tests.
+  [[nodiscard]] double relaxation(double gdot) const;        // R(γ̇)
+  [[nodiscard]] double relaxation_slope(double gdot) const;  // dR/dγ̇ (0 at γ̇ = 0 if absolute)
+
+ private:
+  model::FlowCurve fc_;
+  double Gamma_;
+  model::RelaxationRate relaxation_;
+  std::shared_ptr<const Discretisation> grid_;
+  double sigma0_;
+  int size_ = 0, plate_index_ = -1, lower_ = 0, upper_ = 0;
+  std::vector<int> s_index_, w_index_;
+  std::vector<std::pair<int, int>> pattern_;
+  // Positions into pattern_ for the assembly, built once.
+  struct RowPlan;
+  std::vector<RowPlan> plan_;
+  mutable std::vector<double> sigma_work_, s_work_, dsig_work_;
+  void assemble(const double* u, const double* udot, double cj, bool residual_form,
+                double* values) const;
+};
+
+}  // namespace rheochaos::pde

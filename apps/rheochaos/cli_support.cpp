@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <toml++/toml.h>
@@ -81,9 +82,41 @@ const CLI::Validator Finite(
     },
     "FINITE");
 
+void apply_config_file(CLI::App& app) {
+  const CLI::Option* config = app.get_option_no_throw("--config");
+  if (config == nullptr || config->count() == 0) return;
+  const std::string path = config->as<std::string>();
+  std::ifstream input(path);
+  if (!input) throw CLI::FileError("cannot read config file '" + path + "'");
+  std::vector<CLI::ConfigItem> items;
+  try {
+    items = TomlConfig().from_config(input);
+  } catch (const CLI::ConfigError& e) {
+    throw CLI::ConfigError(path + ": " + e.what());
+  }
+  for (const auto& item : items) {
+    CLI::Option* option = app.get_option_no_throw("--" + item.name);
+    if (option == nullptr || item.name == "config") {
+      throw CLI::ConfigError(path + ": unknown key '" + item.name + "' for '" + app.get_name() + "'");
+    }
+    if (option->count() > 0) continue;  // given on the command line
+    try {
+      if (option->get_expected_min() == 0) {
+        option->add_result(option->get_flag_value(item.name, item.inputs.at(0)));
+      } else {
+        option->add_result(item.inputs);
+      }
+      option->run_callback();
+    } catch (const CLI::ParseError& e) {
+      throw CLI::ConversionError(path + ": key '" + item.name + "': " + e.what());
+    }
+  }
+}
+
 void add_common_options(CLI::App& app, CommonOptions& options) {
-  app.set_config("--config", "", "TOML file of option values (keys are the long flag names)");
-  app.allow_config_extras(false);
+  app.add_option("--config", options.config_file,
+                 "TOML file of option values (keys are the long flag names; flags override it)")
+      ->check(CLI::ExistingFile);
   app.add_flag("--json", options.json, "Print a machine-readable JSON object instead of text");
   app.add_option("--output", options.output_dir, "Write result files (CSV, PNG) into this directory");
 }

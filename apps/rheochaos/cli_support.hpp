@@ -24,17 +24,24 @@ using Registry = std::vector<Command>;
 inline constexpr int exit_bad_input = 2;
 inline constexpr int exit_failure = 1;
 
-// Reads TOML with toml++ and hands CLI11 one item per key (tables are flattened, so a key may
-// sit in [model] or at the top; '_' and '-' are interchangeable), so that command-line flags
-// override the file and unknown keys are errors.
+// Reads TOML with toml++ into one item per key (tables are flattened, so a key may sit in
+// [model] or at the top; '_' and '-' are interchangeable).
 class TomlConfig final : public CLI::Config {
  public:
   std::string to_config(const CLI::App*, bool, bool, std::string) const override;
   std::vector<CLI::ConfigItem> from_config(std::istream& input) const override;
 };
 
+// Applies the --config file of a parsed subcommand: each key sets the option of that name
+// unless the command line gave it (flags override the file); values go through the option's
+// own conversion and validators. Unknown keys, malformed TOML and unreadable files throw
+// CLI::ParseError subclasses with a one-line message. (CLI11 2.1 reads config files only for
+// the top-level app, hence this.)
+void apply_config_file(CLI::App& app);
+
 // Adds --config FILE, --json and --output DIR to a subcommand.
 struct CommonOptions {
+  std::string config_file;
   bool json = false;
   std::string output_dir;
 };

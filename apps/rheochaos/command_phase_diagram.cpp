@@ -25,7 +25,7 @@ struct PhaseDiagramOptions {
   double sigma_min = 1e-3;
   double sigma_max = 3.0;
   int path_points = 400;
-  std::vector<double> lengths{1.0, 2.0, 5.0};
+  std::vector<double> lengths{2.0, 5.0, 20.0};
   std::string bc = "walls";
   double plate_mass = 0.0;
   bool plot = true;

@@ -23,9 +23,6 @@ std::string one_line(std::string message) {
     if (ch == '\n') ch = ' ';
   }
   while (!message.empty() && message.back() == ' ') message.pop_back();
-  // CLI11 calls every config file "INI"; ours are TOML.
-  const std::string ini = "INI was not able to parse ";
-  if (message.rfind(ini, 0) == 0) message = "unknown config key '" + message.substr(ini.size()) + "'";
   return message;
 }
 
@@ -36,7 +33,6 @@ int main(int argc, char** argv) {
   CLI::App app{"rheochaos: hydrodynamic model of frictional granular flow (Grob, Zippelius, "
                "Heussinger, 'Rheological chaos of frictional grains')",
                "rheochaos"};
-  app.config_formatter(std::make_shared<TomlConfig>());
   app.set_version_flag("--version", std::string(rheochaos::build_info::version) + " (" +
                                         rheochaos::build_info::git_describe + ")");
   app.require_subcommand(1);
@@ -47,8 +43,22 @@ int main(int argc, char** argv) {
   register_stability(app, registry);
   register_phase_diagram(app, registry);
 
+  if (argc > 1 && argv[1][0] != '-') {
+    const auto top_level = app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == argv[1]; });
+    if (top_level.empty()) {
+      std::cerr << "rheochaos: error: unknown command '" << argv[1] << "' (see rheochaos --help)\n";
+      return exit_bad_input;
+    }
+  }
+  const Command* selected = nullptr;
   try {
     app.parse(argc, argv);
+    for (const auto& command : registry) {
+      if (command.app->parsed() && (!selected || depth(command.app) > depth(selected->app))) {
+        selected = &command;
+      }
+    }
+    if (selected) apply_config_file(*selected->app);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -60,12 +70,6 @@ int main(int argc, char** argv) {
     return exit_bad_input;
   }
 
-  const Command* selected = nullptr;
-  for (const auto& command : registry) {
-    if (command.app->parsed() && (!selected || depth(command.app) > depth(selected->app))) {
-      selected = &command;
-    }
-  }
   if (!selected) {
     std::cerr << "rheochaos: error: no command given (see rheochaos --help)\n";
     return exit_bad_input;

@@ -1,0 +1,1 @@
+"""Figures from rheochaos result directories (matplotlib; Debian's python3-matplotlib)."""

@@ -18,3 +18,4 @@ target_compile_definitions(rheochaos_test_support INTERFACE
 add_subdirectory(unit)
 add_subdirectory(integration)
 add_subdirectory(io)
+add_subdirectory(dem)

@@ -1,0 +1,22 @@
+#pragma once
+// Verlet list with a skin, built from a cell list that knows the Lees–Edwards images (the row
+// across the sheared boundary is searched at the offset columns). The contact history of pairs
+// that persist is carried over at every rebuild (pairs are keyed by (first, second)).
+#include "rheochaos/dem/system.hpp"
+
+namespace rheochaos::dem {
+
+struct NeighborStats {
+  std::uint64_t builds = 0;
+  bool used_cells = false;  // false: all-pairs search (box too small for a 3×4 cell grid)
+};
+
+// Rebuilds `pairs` for the current positions: pairs with |r_ij| < r_i + r_j + skin, excluding
+// pairs of two non-free particles. Keeps ξ/state of pairs present before. Serial, O(N).
+void build_pair_list(const Particles& p, const Box& box, double skin, PairList& pairs,
+                     NeighborStats& stats);
+
+// Reference: all pairs within r_i + r_j + skin by brute force (tests).
+void build_pair_list_brute_force(const Particles& p, const Box& box, double skin, PairList& pairs);
+
+}  // namespace rheochaos::dem

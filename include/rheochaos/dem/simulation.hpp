@@ -1,0 +1,137 @@
+#pragma once
+// Frictional-disk DEM: velocity-Verlet (translation and rotation, LAMMPS nve/sphere ordering:
+// the contact forces see the half-step velocities) with Lees–Edwards simple shear or a rigid top
+// wall driven by a shear force. One contact loop over the pair list (parallel over pairs), one
+// gather loop (parallel over particles, fixed order) — results are bit-identical for any number
+// of threads and a restored snapshot continues bit-for-bit.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rheochaos/dem/contact_law.hpp"
+#include "rheochaos/dem/neighbor_list.hpp"
+#include "rheochaos/dem/system.hpp"
+
+namespace rheochaos::dem {
+
+struct SimulationSettings {
+  ContactParameters contact;
+  double dt = 0.05;     // time step; must resolve the binary contact time (see check_time_step)
+  double skin = 0.3;    // Verlet skin
+  int threads = 0;      // OpenMP threads for the loops (0: OpenMP default)
+};
+
+// Top-wall (stress control) parameters: the wall particles move as one rigid body along x with
+// M dV/dt = sigma*lx + Σ f_x(wall particles); frozen particles stay at rest.
+struct WallDrive {
+  bool enabled = false;
+  double sigma = 0.0;   // applied shear stress (force per length along x)
+  double mass = 0.0;    // wall mass (0: the sum of the wall particles' masses)
+  double velocity = 0.0;
+  double displacement = 0.0;
+};
+
+// Instantaneous measurements. Pressure tensor P_ab = (1/A)[Σ_i m u_a u_b + Σ_pairs r_ij,a F_ij,b]
+// (u the velocity relative to the imposed profile rate*y; F_ij the force on i from j; A the box
+// area, for walls the area lx × (y_top − y_bottom) of the free layer); shear stress
+// sigma_xy = −P_xy (positive for positive shear rate), pressure p = (P_xx + P_yy)/2.
+struct Measurement {
+  double time = 0.0;
+  double strain = 0.0;
+  std::array<double, 4> contact{};  // xx, xy, yx, yy of the contact part of P
+  std::array<double, 4> kinetic{};  // xx, xy, yx, yy of the kinetic part
+  double sigma_xy = 0.0;
+  double pressure = 0.0;
+  double coordination = 0.0;        // 2 × contacts / particles (free ones), rattlers included
+  double sliding_fraction = 0.0;    // contacts at the Coulomb limit / contacts
+  std::uint64_t contacts = 0;
+  double kinetic_energy = 0.0;      // translational + rotational (lab frame)
+  double elastic_energy = 0.0;      // Σ k_n δ²/2 + k_t ξ²/2 over contacts
+  double max_overlap = 0.0;         // largest δ/(r_i + r_j)
+};
+
+// Everything needed to continue a run bit-for-bit.
+struct Snapshot {
+  Particles particles;
+  Box box;
+  PairList pairs;
+  std::vector<double> disp_x, disp_y;
+  double shift_since_build = 0.0;  // affine relative motion accumulated since the last build
+  double time = 0.0;
+  double strain = 0.0;
+  std::uint64_t steps = 0;
+  std::uint64_t builds = 0;
+  WallDrive wall;
+};
+
+class Simulation {
+ public:
+  // Validates the settings and the box (disks smaller than the box, dt vs contact time), builds
+  // the pair list and evaluates the forces.
+  Simulation(Particles particles, Box box, SimulationSettings settings);
+
+  void step();
+  void run(std::uint64_t n_steps);
+
+  // Lees–Edwards shear rate. adjust_velocities: add (rate − old rate)·y to the free particles'
+  // x velocities, so that the flow profile follows the new rate.
+  void set_shear_rate(double rate, bool adjust_velocities = false);
+  // Adds rate*y − <v_x> profile to the free particles' velocities (start of a shear run).
+  void impose_shear_profile();
+  void set_wall_drive(const WallDrive& wall);
+
+  [[nodiscard]] Measurement measure() const;
+  [[nodiscard]] const Particles& particles() const { return p_; }
+  [[nodiscard]] const Box& box() const { return box_; }
+  [[nodiscard]] const PairList& pairs() const { return pairs_; }
+  [[nodiscard]] const SimulationSettings& settings() const { return settings_; }
+  [[nodiscard]] const WallDrive& wall() const { return wall_; }
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] double strain() const { return strain_; }
+  [[nodiscard]] std::uint64_t steps() const { return steps_; }
+  [[nodiscard]] std::uint64_t neighbor_builds() const { return stats_.builds; }
+  [[nodiscard]] bool uses_cell_list() const { return stats_.used_cells; }
+
+  [[nodiscard]] Snapshot snapshot() const;
+  // Restores a snapshot taken with the same settings; continues bit-for-bit.
+  void restore(const Snapshot& s);
+
+  // Evaluates forces for the current state without moving and without advancing the contact
+  // history (tests, after editing state).
+  void compute_forces();
+  // Direct access for tests and protocols that edit the state (call compute_forces after).
+  Particles& mutable_particles() { return p_; }
+  void rebuild_neighbors();
+
+ private:
+  void evaluate_forces(bool update_history);
+  void integrate_first_half();
+  void integrate_second_half();
+  [[nodiscard]] bool needs_rebuild() const;
+  void set_wall_geometry_from_state();
+
+  Particles p_;
+  Box box_;
+  SimulationSettings settings_;
+  PairList pairs_;
+  NeighborStats stats_;
+  WallDrive wall_;
+  std::vector<double> disp_x_, disp_y_;
+  double max_disp_ = 0.0;
+  double affine_since_build_ = 0.0;
+  double pair_reach_ = 0.0;    // largest listed pair separation plus skin (bound for affine motion)
+  double wall_gap_ = 0.0;      // walls: distance between the layers' inner faces
+  double wall_bottom_ = 0.0;   // walls: inner face of the frozen layer
+  double time_ = 0.0;
+  double strain_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
+};
+
+// Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),
+// and the check that dt resolves it: throws std::invalid_argument naming dt and t_c if
+// dt > t_c / min_steps_per_contact.
+[[nodiscard]] double shortest_contact_time(const Particles& p, const ContactParameters& c);
+void check_time_step(double dt, double contact_time, double min_steps_per_contact = 10.0);
+
+}  // namespace rheochaos::dem

@@ -1,0 +1,159 @@
+#include "rheochaos/dem/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+
+namespace rheochaos::dem {
+namespace {
+
+using Key = std::uint64_t;
+inline Key make_key(std::uint32_t a, std::uint32_t b) { return (static_cast<Key>(a) << 32) | b; }
+
+inline bool both_fixed(const Particles& p, std::size_t i, std::size_t j) {
+  return p.group[i] != Group::free && p.group[j] != Group::free;
+}
+
+inline void consider(const Particles& p, const Box& box, double skin, std::size_t i, std::size_t j,
+                     std::vector<Key>& out) {
+  if (both_fixed(p, i, j)) return;
+  const auto g = minimum_image(box, p.x[i], p.y[i], p.x[j], p.y[j]);
+  const double rc = p.radius[i] + p.radius[j] + skin;
+  if (g.dx * g.dx + g.dy * g.dy < rc * rc) {
+    const auto a = static_cast<std::uint32_t>(std::min(i, j));
+    const auto b = static_cast<std::uint32_t>(std::max(i, j));
+    out.push_back(make_key(a, b));
+  }
+}
+
+// Replaces `pairs` by the sorted keys, carrying the history of pairs that persist (merge of two
+// sorted sequences), and builds the incidence lists.
+void install(std::vector<Key>& keys, std::size_t n, PairList& pairs) {
+  std::sort(keys.begin(), keys.end());
+  const std::size_t m = keys.size();
+  std::vector<std::uint32_t> first(m), second(m);
+  std::vector<double> xi(m, 0.0);
+  std::vector<std::uint8_t> state(m, 0);
+  std::size_t old = 0;
+  const std::size_t n_old = pairs.size();
+  for (std::size_t q = 0; q < m; ++q) {
+    first[q] = static_cast<std::uint32_t>(keys[q] >> 32);
+    second[q] = static_cast<std::uint32_t>(keys[q] & 0xffffffffu);
+    while (old < n_old && make_key(pairs.first[old], pairs.second[old]) < keys[q]) ++old;
+    if (old < n_old && make_key(pairs.first[old], pairs.second[old]) == keys[q]) {
+      xi[q] = pairs.xi[old];
+      state[q] = pairs.state[old];
+    }
+  }
+  pairs.first = std::move(first);
+  pairs.second = std::move(second);
+  pairs.xi = std::move(xi);
+  pairs.state = std::move(state);
+  pairs.fx.assign(m, 0.0);
+  pairs.fy.assign(m, 0.0);
+  pairs.ft.assign(m, 0.0);
+  pairs.offsets.assign(n + 1, 0);
+  for (std::size_t q = 0; q < m; ++q) {
+    ++pairs.offsets[pairs.first[q] + 1];
+    ++pairs.offsets[pairs.second[q] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] += pairs.offsets[i];
+  pairs.incident.assign(2 * m, 0);
+  std::vector<std::uint32_t> fill(pairs.offsets.begin(), pairs.offsets.end() - 1);
+  // pair order is sorted, so each particle's incidence is in increasing pair index: fixed order
+  for (std::size_t q = 0; q < m; ++q) {
+    const auto qq = static_cast<std::uint32_t>(q);
+    pairs.incident[fill[pairs.first[q]]++] = qq << 1;
+    pairs.incident[fill[pairs.second[q]]++] = (qq << 1) | 1u;
+  }
+}
+
+}  // namespace
+
+void build_pair_list_brute_force(const Particles& p, const Box& box, double skin, PairList& pairs) {
+  std::vector<Key> keys;
+  const std::size_t n = p.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) consider(p, box, skin, i, j, keys);
+  }
+  install(keys, n, pairs);
+}
+
+void build_pair_list(const Particles& p, const Box& box, double skin, PairList& pairs, NeighborStats& stats) {
+  const std::size_t n = p.size();
+  if (n > std::numeric_limits<std::uint32_t>::max() / 4) throw std::invalid_argument("too many particles");
+  ++stats.builds;
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const double rc = 2.0 * rmax + skin;
+  double ylo = 0.0, yhi = box.ly;
+  if (!box.periodic_y) {
+    ylo = std::numeric_limits<double>::max();
+    yhi = std::numeric_limits<double>::lowest();
+    for (double y : p.y) {
+      ylo = std::min(ylo, y);
+      yhi = std::max(yhi, y);
+    }
+    yhi = std::nextafter(yhi, std::numeric_limits<double>::max());
+  }
+  const auto nx = static_cast<long>(std::floor(box.lx / rc));
+  const auto ny = static_cast<long>(std::floor((yhi - ylo) / rc));
+  if (nx < 4 || (box.periodic_y ? ny < 3 : ny < 1) || n < 64) {
+    stats.used_cells = false;
+    build_pair_list_brute_force(p, box, skin, pairs);
+    return;
+  }
+  stats.used_cells = true;
+  const double cw = box.lx / static_cast<double>(nx);
+  const double ch = (yhi - ylo) / static_cast<double>(ny);
+  const auto ncell = static_cast<std::size_t>(nx * ny);
+  std::vector<std::uint32_t> cell_of(n), start(ncell + 1, 0), members(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    auto cx = static_cast<long>(p.x[i] / cw);
+    auto cy = static_cast<long>((p.y[i] - ylo) / ch);
+    cx = std::clamp(cx, 0L, nx - 1);
+    cy = std::clamp(cy, 0L, ny - 1);
+    cell_of[i] = static_cast<std::uint32_t>(cy * nx + cx);
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<Key> keys;
+  keys.reserve(pairs.size() + n * 4);
+  const auto cell = [&](long cx, long cy) {
+    cx = ((cx % nx) + nx) % nx;
+    return static_cast<std::size_t>(cy * nx + cx);
+  };
+  const auto scan = [&](std::size_t a, std::size_t b) {  // all i in cell a with all j in cell b
+    for (auto s = start[a]; s < start[a + 1]; ++s) {
+      for (auto t = start[b]; t < start[b + 1]; ++t) consider(p, box, skin, members[s], members[t], keys);
+    }
+  };
+  for (long cy = 0; cy < ny; ++cy) {
+    for (long cx = 0; cx < nx; ++cx) {
+      const std::size_t a = cell(cx, cy);
+      for (auto s = start[a]; s < start[a + 1]; ++s) {  // within the cell
+        for (auto t = s + 1; t < start[a + 1]; ++t) consider(p, box, skin, members[s], members[t], keys);
+      }
+      scan(a, cell(cx + 1, cy));
+      if (cy + 1 < ny) {
+        for (long d = -1; d <= 1; ++d) scan(a, cell(cx + d, cy + 1));
+      } else if (box.periodic_y) {
+        // the row above is row 0 seen through the sheared boundary: displaced by +shift
+        const double xlo = static_cast<double>(cx) * cw - box.shift - rc;
+        const double xhi = static_cast<double>(cx + 1) * cw - box.shift + rc;
+        const auto jlo = static_cast<long>(std::floor(xlo / cw));
+        const auto jhi = static_cast<long>(std::floor(xhi / cw));
+        for (long j = jlo; j <= jhi && j - jlo < nx; ++j) scan(a, cell(j, 0));
+      }
+    }
+  }
+  install(keys, n, pairs);
+}
+
+}  // namespace rheochaos::dem

@@ -1,0 +1,219 @@
+// Integration tests of the DEM dynamics: energy conservation, Coulomb limit, contact history
+// across rebuilds, thread independence, checkpoint/restore, shear stress sign, preparation,
+// bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "rheochaos/dem/protocols.hpp"
+
+namespace rheochaos::dem {
+namespace {
+
+Packing packing(std::size_t n, double phi, std::uint64_t seed) {
+  PackingSettings s;
+  s.particles = n;
+  s.phi = phi;
+  s.seed = seed;
+  return prepare_packing(s);
+}
+
+Simulation sheared(const Packing& pk, double rate, int threads = 1, double mu = 2.0) {
+  SimulationSettings s;
+  s.threads = threads;
+  s.contact.mu = mu;
+  Simulation sim(pk.particles, pk.box, s);
+  sim.set_shear_rate(rate, true);
+  return sim;
+}
+
+}  // namespace
+
+TEST(DemDynamics, EnergyConservedWithoutDampingAndFriction) {
+  auto pk = packing(400, 0.82, 11);
+  Particles p = pk.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] = 0.05 * std::sin(1.7 * static_cast<double>(i));
+    p.vy[i] = 0.05 * std::cos(2.3 * static_cast<double>(i));
+  }
+  SimulationSettings s;
+  s.contact.eta_n = 0.0;
+  s.contact.eta_t = 0.0;
+  s.contact.mu = 0.0;
+  s.dt = 0.02;
+  Simulation sim(p, pk.box, s);
+  const auto m0 = sim.measure();
+  const double e0 = m0.kinetic_energy + m0.elastic_energy;
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    sim.run(50);
+    const auto m = sim.measure();
+    worst = std::max(worst, std::fabs(m.kinetic_energy + m.elastic_energy - e0) / e0);
+  }
+  EXPECT_GT(sim.measure().contacts, 100u);
+  EXPECT_LT(worst, 2e-3);
+}
+
+TEST(DemDynamics, CoulombLimitRespectedAndReached) {
+  const auto pk = packing(800, 0.8, 12);
+  auto sim = sheared(pk, 0.05, 1, 0.3);
+  sim.run(1500);
+  const auto& l = sim.pairs();
+  const auto& p = sim.particles();
+  int sliding = 0, contacts = 0;
+  for (std::size_t q = 0; q < l.size(); ++q) {
+    if (l.state[q] == 0) continue;
+    ++contacts;
+    const auto g = minimum_image(sim.box(), p.x[l.first[q]], p.y[l.first[q]], p.x[l.second[q]], p.y[l.second[q]]);
+    const double r = std::hypot(g.dx, g.dy);
+    const double fn = (l.fx[q] * g.dx + l.fy[q] * g.dy) / r;
+    EXPECT_LE(std::fabs(l.ft[q]), 0.3 * std::fabs(fn) * (1.0 + 1e-12));
+    if (l.state[q] == 2) {
+      ++sliding;
+      EXPECT_NEAR(std::fabs(l.ft[q]), 0.3 * std::fabs(fn), 1e-12 * (1.0 + std::fabs(fn)));
+    }
+  }
+  EXPECT_GT(contacts, 200);
+  EXPECT_GT(sliding, 0);
+  EXPECT_NEAR(sim.measure().sliding_fraction, static_cast<double>(sliding) / contacts, 1e-12);
+}
+
+TEST(DemDynamics, ContactHistorySurvivesRebuilds) {
+  const auto pk = packing(600, 0.8, 13);
+  auto a = sheared(pk, 0.02);
+  auto b = sheared(pk, 0.02);
+  a.run(300);
+  b.run(300);
+  // history of every active contact is kept by an explicit rebuild
+  std::map<std::pair<unsigned, unsigned>, double> before;
+  for (std::size_t q = 0; q < b.pairs().size(); ++q) {
+    if (b.pairs().state[q] != 0) before[{b.pairs().first[q], b.pairs().second[q]}] = b.pairs().xi[q];
+  }
+  ASSERT_GT(before.size(), 100u);
+  int nonzero = 0;
+  b.rebuild_neighbors();
+  for (std::size_t q = 0; q < b.pairs().size(); ++q) {
+    const auto it = before.find({b.pairs().first[q], b.pairs().second[q]});
+    if (it == before.end()) continue;
+    EXPECT_EQ(b.pairs().xi[q], it->second);
+    if (it->second != 0.0) ++nonzero;
+    before.erase(it);
+  }
+  EXPECT_TRUE(before.empty());
+  EXPECT_GT(nonzero, 50);
+  // a run rebuilding after every step follows the same trajectory bit for bit
+  for (int k = 0; k < 200; ++k) {
+    a.step();
+    b.step();
+    b.rebuild_neighbors();
+  }
+  EXPECT_GT(b.neighbor_builds(), a.neighbor_builds() + 150);
+  for (std::size_t i = 0; i < a.particles().size(); ++i) {
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]) << i;
+    ASSERT_EQ(a.particles().omega[i], b.particles().omega[i]) << i;
+  }
+}
+
+TEST(DemDynamics, ResultsIndependentOfThreadCount) {
+  const auto pk = packing(1000, 0.8, 14);
+  auto one = sheared(pk, 0.01, 1);
+  auto two = sheared(pk, 0.01, 2);
+  one.run(200);
+  two.run(200);
+  for (std::size_t i = 0; i < pk.particles.size(); ++i) {
+    ASSERT_EQ(one.particles().x[i], two.particles().x[i]);
+    ASSERT_EQ(one.particles().vy[i], two.particles().vy[i]);
+  }
+}
+
+TEST(DemDynamics, RestoredSnapshotContinuesBitForBit) {
+  const auto pk = packing(500, 0.8, 15);
+  auto a = sheared(pk, 0.02);
+  a.run(150);
+  const Snapshot snap = a.snapshot();
+  a.run(250);
+  SimulationSettings s;
+  s.threads = 1;
+  Simulation b(pk.particles, pk.box, s);  // different state, then restored
+  b.restore(snap);
+  b.run(250);
+  EXPECT_EQ(a.steps(), b.steps());
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.box().shift, b.box().shift);
+  for (std::size_t i = 0; i < pk.particles.size(); ++i) {
+    ASSERT_EQ(a.particles().x[i], b.particles().x[i]);
+    ASSERT_EQ(a.particles().vx[i], b.particles().vx[i]);
+    ASSERT_EQ(a.particles().omega[i], b.particles().omega[i]);
+  }
+}
+
+TEST(DemDynamics, ShearStressPositiveForPositiveRateAndFlipsSign) {
+  const auto pk = packing(800, 0.8, 16);
+  for (double rate : {0.02, -0.02}) {
+    SimulationSettings s;
+    s.threads = 1;
+    Simulation sim(pk.particles, pk.box, s);
+    ShearSettings sh;
+    sh.rate = rate;
+    sh.strain = 0.6;
+    sh.transient_strain = 0.2;
+    const auto r = run_shear(sim, sh);
+    EXPECT_GT(r.pressure, 0.0);
+    EXPECT_GT(r.sigma_xy * rate, 0.0) << rate;
+    EXPECT_GT(std::fabs(r.sigma_xy), 3.0 * r.sigma_err);
+    EXPECT_GT(r.coordination, 1.0);
+  }
+}
+
+TEST(DemPreparation, ReproducibleAndWithoutLargeOverlaps) {
+  const auto a = packing(500, 0.8, 21);
+  const auto b = packing(500, 0.8, 21);
+  const auto c = packing(500, 0.8, 22);
+  ASSERT_EQ(a.particles.size(), 500u);
+  EXPECT_EQ(a.particles.x, b.particles.x);
+  EXPECT_NE(a.particles.x, c.particles.x);
+  EXPECT_LT(a.max_overlap, 1e-3);
+  EXPECT_NO_THROW(check_configuration(a.particles, a.box, 1e-3));
+  double area = 0.0;
+  int count[4] = {0, 0, 0, 0};
+  for (double r : a.particles.radius) {
+    area += std::acos(-1.0) * r * r;
+    const int k = static_cast<int>(std::lround((2.0 * r - 0.7) / 0.1));
+    ASSERT_GE(k, 0);
+    ASSERT_LE(k, 3);
+    ++count[k];
+  }
+  EXPECT_NEAR(area / (a.box.lx * a.box.ly), 0.8, 1e-12);
+  for (int k : count) EXPECT_EQ(k, 125);
+}
+
+TEST(DemBadInput, ClearErrors) {
+  EXPECT_THROW((void)packing(400, 0.95, 1), std::invalid_argument);  // beyond close packing
+  EXPECT_THROW((void)packing(400, 0.88, 1), std::invalid_argument);  // beyond jamming: overlaps remain
+  EXPECT_THROW((void)packing(3, 0.5, 1), std::invalid_argument);     // box smaller than the particles
+  const auto pk = packing(300, 0.8, 2);
+  SimulationSettings s;
+  s.dt = 1.0;  // t_c = 2.37: too coarse
+  try {
+    Simulation sim(pk.particles, pk.box, s);
+    ADD_FAILURE() << "dt accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("2.37"), std::string::npos) << e.what();
+  }
+  s.dt = 0.05;
+  s.contact.mu = -1.0;
+  EXPECT_THROW(Simulation(pk.particles, pk.box, s), std::invalid_argument);
+  Particles overlapping = pk.particles;
+  overlapping.x[1] = overlapping.x[0] + 0.1;
+  overlapping.y[1] = overlapping.y[0];
+  EXPECT_THROW(check_configuration(overlapping, pk.box, 0.05), std::invalid_argument);
+  Particles one;
+  one.add(0.5, 0.5, 0.5);
+  s.contact.mu = 2.0;
+  EXPECT_THROW(Simulation(one, Box{0.8, 0.8, true, 0.0, 0.0}, s), std::invalid_argument);
+}
+
+}  // namespace rheochaos::dem

@@ -107,10 +107,16 @@ class SemiDiscreteSystem {
   int size_ = 0, plate_index_ = -1, lower_ = 0, upper_ = 0;
   std::vector<int> s_index_, w_index_;
   std::vector<std::pair<int, int>> pattern_;
-  // Positions into pattern_ for the assembly, built once.
-  struct RowPlan;
+  // Positions into pattern_ for one node's rows, built once.
+  struct RowPlan {
+    NodeKind kind = NodeKind::unknown;
+    std::vector<int> stencil_pos;  // unknown: (s_j, s_k) per Laplacian entry; dependent: (w_j, s_k)
+    int ss = -1, sw = -1, ws = -1, ww = -1;
+  };
   std::vector<RowPlan> plan_;
-  mutable std::vector<double> sigma_work_, s_work_, dsig_work_;
+  std::vector<int> plate_pos_;
+  int plate_diag_ = -1;
+  mutable std::vector<double> sigma_work_, s_work_;
   void assemble(const double* u, const double* udot, double cj, bool residual_form,
                 double* values) const;
 };

@@ -1,0 +1,33 @@
+#pragma once
+// Internal: CVODE and IDA behind one small interface. SUNDIALS headers stay in the .cpp.
+#include <exception>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rheochaos/pde/integrator.hpp"
+
+namespace rheochaos::pde::detail {
+
+enum class AdvanceStatus { reached, root_found };
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  // Integrates to tout; on return t() and state() hold the reached point. Throws
+  // IntegrationError on solver failure (with the last good state) and rethrows exceptions
+  // parked in callbacks.
+  virtual AdvanceStatus advance(double tout) = 0;
+  [[nodiscard]] virtual double t() const = 0;
+  [[nodiscard]] virtual const std::vector<double>& state() const = 0;
+  [[nodiscard]] virtual SolverStats stats() const = 0;
+  // Index of the node whose stress crossed 0 after a root_found return (−1 if none).
+  [[nodiscard]] virtual int root_node() const = 0;
+};
+
+// root_nodes: nodes whose σ is monitored for a downward zero crossing (empty: no root finding).
+std::unique_ptr<Solver> make_solver(const SemiDiscreteSystem& system, const SolverSettings& settings,
+                                    double t0, const std::vector<double>& u0,
+                                    const std::vector<int>& root_nodes);
+
+}  // namespace rheochaos::pde::detail

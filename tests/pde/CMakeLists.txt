@@ -1,0 +1,1 @@
+rheochaos_add_test(test_pde_unit unit test_pde_jacobian.cpp test_pde_settings.cpp)

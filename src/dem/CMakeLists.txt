@@ -5,7 +5,8 @@ target_sources(rheochaos PRIVATE
   simulation.cpp
   collision.cpp
   packing.cpp
-  shear.cpp)
+  shear.cpp
+  lammps.cpp)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(rheochaos PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -41,8 +41,7 @@ BlockStats block_average(const std::vector<double>& v, int blocks) {
 
 }  // namespace
 
-ShearResult run_shear(Simulation& sim, const ShearSettings& s, const SampleObserver& on_sample,
-                      const ProgressObserver& on_progress) {
+ShearResult run_shear(Simulation& sim, const ShearSettings& s, const ShearHooks& hooks, ShearSamples* resume) {
   model::require_positive("strain", s.strain);
   model::require_non_negative("transient strain", s.transient_strain);
   model::require_finite("rate", s.rate);
@@ -52,42 +51,53 @@ ShearResult run_shear(Simulation& sim, const ShearSettings& s, const SampleObser
                                 " >= total strain " + model::format_value(s.strain));
   }
   if (s.sample_every == 0) throw std::invalid_argument("sample interval must be >= 1 step");
-  sim.set_shear_rate(s.rate, true);
+  ShearSamples local;
+  ShearSamples& st = resume ? *resume : local;
+  if (st.step == 0) {
+    sim.set_shear_rate(s.rate, true);
+  } else if (sim.box().rate != s.rate) {
+    throw std::invalid_argument("resumed shear run at rate " + model::format_value(s.rate) +
+                                " but the restored state shears at " + model::format_value(sim.box().rate));
+  }
   const double dt = sim.settings().dt;
   const auto total = static_cast<std::uint64_t>(std::ceil(s.strain / (std::fabs(s.rate) * dt)));
   const auto transient = static_cast<std::uint64_t>(std::ceil(s.transient_strain / (std::fabs(s.rate) * dt)));
-  std::vector<double> sigma, pressure, contact_sigma, z, slide;
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint64_t report = std::max<std::uint64_t>(1, total / 200);
-  for (std::uint64_t k = 1; k <= total; ++k) {
+  const std::uint64_t first = st.step;
+  for (std::uint64_t k = st.step + 1; k <= total; ++k) {
     sim.step();
     if (k > transient && (k - transient) % s.sample_every == 0) {
       const Measurement m = sim.measure();
-      sigma.push_back(m.sigma_xy);
-      pressure.push_back(m.pressure);
-      contact_sigma.push_back(-0.5 * (m.contact[1] + m.contact[2]));
-      z.push_back(m.coordination);
-      slide.push_back(m.sliding_fraction);
-      if (on_sample) on_sample(sim, m);
+      st.sigma.push_back(m.sigma_xy);
+      st.pressure.push_back(m.pressure);
+      st.sigma_contact.push_back(-0.5 * (m.contact[1] + m.contact[2]));
+      st.coordination.push_back(m.coordination);
+      st.sliding.push_back(m.sliding_fraction);
+      if (hooks.on_sample) hooks.on_sample(sim, m);
     }
-    if (on_progress && k % report == 0) on_progress(static_cast<double>(k) / static_cast<double>(total));
+    st.step = k;
+    if (hooks.on_progress && k % report == 0) hooks.on_progress(static_cast<double>(k) / static_cast<double>(total));
+    if (hooks.on_checkpoint && hooks.checkpoint_every > 0 && k % hooks.checkpoint_every == 0 && k < total) {
+      hooks.on_checkpoint(sim, st);
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ShearResult r;
-  const auto bs = block_average(sigma, s.blocks);
-  const auto bp = block_average(pressure, s.blocks);
+  const auto bs = block_average(st.sigma, s.blocks);
+  const auto bp = block_average(st.pressure, s.blocks);
   r.sigma_xy = bs.mean;
   r.sigma_err = bs.err;
   r.pressure = bp.mean;
   r.pressure_err = bp.err;
-  r.sigma_xy_contact = block_average(contact_sigma, 1).mean;
-  r.coordination = block_average(z, 1).mean;
-  r.sliding_fraction = block_average(slide, 1).mean;
-  r.samples = sigma.size();
+  r.sigma_xy_contact = block_average(st.sigma_contact, 1).mean;
+  r.coordination = block_average(st.coordination, 1).mean;
+  r.sliding_fraction = block_average(st.sliding, 1).mean;
+  r.samples = st.sigma.size();
   r.steps = total;
   r.wall_seconds = seconds;
-  r.particle_steps_per_s =
-      seconds > 0.0 ? static_cast<double>(total) * static_cast<double>(sim.particles().size()) / seconds : 0.0;
+  const double done = static_cast<double>(total - first);
+  r.particle_steps_per_s = seconds > 0.0 ? done * static_cast<double>(sim.particles().size()) / seconds : 0.0;
   return r;
 }
 
@@ -98,11 +108,11 @@ std::vector<FlowCurvePoint> run_flow_curve(Simulation& sim, const std::vector<do
   for (std::size_t k = 0; k < rates.size(); ++k) {
     ShearSettings s = per_rate;
     s.rate = rates[k];
-    ProgressObserver inner;
+    ShearHooks hooks;
     if (on_progress) {
-      inner = [&](double f) { on_progress((static_cast<double>(k) + f) / static_cast<double>(rates.size())); };
+      hooks.on_progress = [&](double f) { on_progress((static_cast<double>(k) + f) / static_cast<double>(rates.size())); };
     }
-    out.push_back({rates[k], run_shear(sim, s, {}, inner)});
+    out.push_back({rates[k], run_shear(sim, s, hooks)});
   }
   return out;
 }

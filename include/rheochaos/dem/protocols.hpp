@@ -72,12 +72,24 @@ struct ShearResult {
 };
 using SampleObserver = std::function<void(const Simulation&, const Measurement&)>;
 using ProgressObserver = std::function<void(double fraction)>;
+// The samples of a shear run so far and the step reached: what a checkpoint must keep so that
+// a restarted run gives the same averages.
+struct ShearSamples {
+  std::vector<double> sigma, pressure, sigma_contact, coordination, sliding;
+  std::uint64_t step = 0;  // steps of this run done (0: not started)
+};
+struct ShearHooks {
+  SampleObserver on_sample;
+  ProgressObserver on_progress;
+  std::uint64_t checkpoint_every = 0;  // steps; 0: never
+  std::function<void(const Simulation&, const ShearSamples&)> on_checkpoint;
+};
 // Runs `strain` at `rate` (Lees–Edwards) from the simulation's current state. Block average:
 // samples after the transient split into `blocks` consecutive blocks; error = std of block
-// means / sqrt(blocks).
-[[nodiscard]] ShearResult run_shear(Simulation& sim, const ShearSettings& s,
-                                    const SampleObserver& on_sample = {},
-                                    const ProgressObserver& on_progress = {});
+// means / sqrt(blocks). `resume`: continue a run whose simulation was restored from a
+// checkpoint taken with these samples (the velocity profile is then not re-imposed).
+[[nodiscard]] ShearResult run_shear(Simulation& sim, const ShearSettings& s, const ShearHooks& hooks = {},
+                                    ShearSamples* resume = nullptr);
 
 struct FlowCurvePoint {
   double rate = 0.0;

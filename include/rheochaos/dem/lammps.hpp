@@ -1,0 +1,56 @@
+#pragma once
+// Bridge to LAMMPS for large systems: an input deck and a data file for the same disks,
+// contact law and Lees–Edwards protocol (reference: Debian's lammps 20220106), and a reader of
+// LAMMPS thermo output so that spectrum and fitting tools take LAMMPS runs too.
+//
+// Parameter mapping (LAMMPS units lj, atom_style sphere, dimension 2):
+//   pair_style gran/hooke/history  Kn = k_n, Kt = k_t, gamma_n = eta_n, gamma_t = eta_t,
+//                                   xmu = mu, dampflag = 1  (both use m_eff = m_i m_j/(m_i+m_j)
+//                                   and truncate |F_t| at mu |F_n| of the total normal force;
+//                                   the attraction at the end of a contact is kept in both)
+//   data file density = m / (4/3 π r³)   (read_data computes the mass from the 3D volume even
+//                                   in 2D; checked with lmp 20220106), nve/sphere disc → I = m r²/2
+//   fix deform xy erate γ̇ remap v flip yes + velocity ramp vx 0..γ̇·ly  ≡ Lees–Edwards shear
+//   sigma_xy = −pxy  (LAMMPS pressure tensor; ours is −P_xy, P = (Σ m u u + Σ r F)/A).
+// Differences: LAMMPS projects the 3D shear history onto the new tangent plane (its magnitude
+// shrinks by the cosine of the rotation) where we keep the 2D scalar; LAMMPS uses
+// pxy = Σ r_x F_y where we report the symmetric part (equal on average in steady shear).
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "rheochaos/dem/simulation.hpp"
+
+namespace rheochaos::dem {
+
+struct LammpsDeckSettings {
+  ContactParameters contact;
+  double dt = 0.05;
+  double skin = 0.3;
+  double rate = 1e-3;
+  double strain = 1.0;
+  std::uint64_t thermo_every = 100;
+  std::string data_file = "data.dem";
+  std::string title = "rheochaos dem export";
+};
+struct LammpsExport {
+  std::string data;   // the data file's text
+  std::string input;  // the input deck's text
+  std::uint64_t steps = 0;
+};
+// Throws std::invalid_argument for settings LAMMPS cannot represent (clip_attractive, walls
+// geometry, k_t/eta_t given as 0 are fine).
+[[nodiscard]] LammpsExport export_lammps(const Particles& p, const Box& box, const LammpsDeckSettings& s);
+
+// Thermo output of a LAMMPS log: the columns of the header line ("Step Time ...") and the rows
+// up to "Loop time". All runs of the log are concatenated (a header repeated with the same
+// columns continues the table). Throws std::runtime_error if no thermo table is found or a row
+// is malformed.
+struct ThermoTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  [[nodiscard]] std::vector<double> column(const std::string& name) const;  // throws if absent
+};
+[[nodiscard]] ThermoTable read_lammps_thermo(std::istream& log);
+
+}  // namespace rheochaos::dem

@@ -1,0 +1,144 @@
+// Integration tests of 'rheochaos dem ...': JSON summaries, bit-for-bit resume, bad input
+// (exit 2, nothing written), and the LAMMPS bridge against Debian's lmp on the same packing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "run_process.hpp"
+
+namespace {
+
+using rheochaos::testing::run_shell;
+using rheochaos::testing::temp_dir;
+const std::string cli = RHEOCHAOS_CLI_PATH;
+
+nlohmann::json run_json(const std::string& args, int expected_exit = 0) {
+  const auto r = run_shell(cli + " " + args + " --json");
+  EXPECT_EQ(r.exit_code, expected_exit) << args << "\n" << r.err;
+  if (r.exit_code != expected_exit) return {};
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+TEST(DemCli, CollideReportsRestitutionAndContactTime) {
+  const auto j = run_json("dem collide --k 1 --eta 1");
+  ASSERT_TRUE(j.contains("restitution"));
+  EXPECT_NEAR(j["restitution"].get<double>(), 0.305, 1e-3);
+  EXPECT_NEAR(j["contact_time"].get<double>(), 2.375, 2e-3);
+  const auto k10 = run_json("dem collide --k 10 --eta 1");
+  EXPECT_NEAR(k10["restitution"].get<double>(), k10["restitution_closed_form"].get<double>(), 1e-3);
+}
+
+TEST(DemCli, ShearJsonHasTheSummaryFields) {
+  const auto j = run_json("dem shear --particles 400 --phi 0.8 --rate 0.02 --strain 0.6 --transient 0.2 --seed 3 "
+                          "--dt 0.05 --mu 2 --threads 1");
+  for (const char* key : {"sigma_xy", "pressure", "sigma_err", "particle_steps_per_s", "coordination",
+                          "sliding_fraction"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GT(j["sigma_xy"].get<double>(), 0.0);
+  EXPECT_GT(j["pressure"].get<double>(), 0.0);
+  EXPECT_GT(j["sigma_err"].get<double>(), 0.0);
+  EXPECT_GT(j["particle_steps_per_s"].get<double>(), 0.0);
+}
+
+TEST(DemCli, ResumedShearRunIsBitForBitTheUninterruptedOne) {
+  const auto dir = temp_dir("dem-resume");
+  const std::string common = "dem shear --particles 300 --phi 0.8 --rate 0.02 --strain 0.8 --transient 0.2 --seed 5 "
+                             "--threads 1";
+  const auto full = run_json(common);
+  const auto out = (dir / "run").string();
+  const auto stopped = run_json(common + " --output " + out + " --stop-after 0.4", 130);
+  ASSERT_TRUE(stopped.value("stopped", false));
+  ASSERT_TRUE(std::filesystem::exists(dir / "run" / "checkpoint.h5"));
+  const auto resumed = run_json(common + " --output " + out + " --resume");
+  ASSERT_TRUE(resumed.value("resumed", false));
+  EXPECT_EQ(full["state_hash"], resumed["state_hash"]);
+  EXPECT_EQ(full["sigma_xy"].get<double>(), resumed["sigma_xy"].get<double>());
+  EXPECT_EQ(full["sigma_err"].get<double>(), resumed["sigma_err"].get<double>());
+  // a different run refuses the checkpoint
+  const auto other = run_shell(cli + " dem shear --particles 300 --phi 0.8 --rate 0.03 --strain 0.8 --transient 0.2 "
+                                     "--seed 5 --output " + out + " --resume");
+  EXPECT_EQ(other.exit_code, 2) << other.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DemCli, BadInputExitsTwoAndWritesNothing) {
+  const auto dir = temp_dir("dem-bad");
+  const std::vector<std::string> bad{
+      "dem shear --particles 300 --phi 0.95",          // beyond close packing
+      "dem shear --particles 300 --phi 0.88",          // beyond what the preparation reaches
+      "dem shear --particles 300 --dt 0.6",            // dt too large for t_c = 2.37
+      "dem shear --particles 300 --mu -0.5",           // negative friction
+      "dem shear --particles 2 --phi 0.5",             // box smaller than the particles
+      "dem stress --particles 300 --sigma 0.01 --t-end -1",
+      "dem shear --input /nonexistent/config.txt",
+  };
+  int k = 0;
+  for (const auto& args : bad) {
+    const auto out = dir / ("out" + std::to_string(k++));
+    const auto r = run_shell(cli + " " + args + " --output " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << args;
+    EXPECT_EQ(r.err_lines(), 1) << args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  // overlapping input configuration
+  {
+    std::ofstream cfg(dir / "overlap.txt");
+    cfg << "10 10\n2 2 0.5\n2.3 2 0.5\n6 6 0.5\n";
+  }
+  const auto r = run_shell(cli + " dem shear --input " + (dir / "overlap.txt").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("overlap"), std::string::npos) << r.err;
+  // unreadable / not a LAMMPS log
+  {
+    std::ofstream junk(dir / "junk.log");
+    junk << "this is not a LAMMPS log\n";
+  }
+  for (const auto& path : {(dir / "junk.log").string(), (dir / "missing.log").string()}) {
+    const auto t = run_shell(cli + " dem lammps-thermo " + path + " --output " + (dir / "thermo").string());
+    EXPECT_EQ(t.exit_code, 2) << t.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "thermo"));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DemCli, StressControlWritesTheSharedTimeSeries) {
+  const auto dir = temp_dir("dem-stress");
+  const auto j = run_json("dem stress --particles 400 --phi 0.8 --sigma 0.02 --t-end 40 --seed 2 --output " +
+                          (dir / "s").string());
+  ASSERT_TRUE(j.contains("final_wall_velocity"));
+  EXPECT_GT(j["wall_displacement"].get<double>(), 0.0);  // pushed along +x
+  const auto text = rheochaos::testing::slurp(dir / "s" / "time_series.csv");
+  EXPECT_NE(text.find("t,mean_gdot,wall_velocity"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// Debian's LAMMPS on the exported deck and our DEM on the same packing give the same mean shear
+// stress within statistical error.
+TEST(DemLammps, ExportedDeckAgreesWithOwnDem) {
+  if (!std::filesystem::exists("/usr/bin/lmp")) GTEST_SKIP() << "Debian's lammps not installed";
+  const auto dir = temp_dir("dem-lammps");
+  const std::string sys = "--particles 500 --phi 0.8 --seed 3 --rate 0.05 --strain 3";
+  const auto ex = run_json("dem export-lammps " + sys + " --thermo-every 20 --output " + (dir / "lx").string());
+  ASSERT_TRUE(ex.contains("input"));
+  const auto lmp = run_shell("cd " + (dir / "lx").string() + " && /usr/bin/lmp -in in.dem -log log.lammps");
+  ASSERT_EQ(lmp.exit_code, 0) << lmp.out << lmp.err;
+  const auto lj = run_json("dem lammps-thermo " + (dir / "lx" / "log.lammps").string() + " --transient 0.5 --blocks 5");
+  const auto own = run_json("dem shear --input " + (dir / "lx" / "configuration.txt").string() +
+                            " --rate 0.05 --strain 3 --transient 0.5 --sample-every 20 --blocks 5 --threads 1");
+  const double a = lj["sigma_xy_contact"].get<double>();
+  const double ea = lj["sigma_xy_contact_err"].get<double>();
+  const double b = own["sigma_xy_contact"].get<double>();
+  const double eb = own["sigma_err"].get<double>();
+  EXPECT_GT(a, 0.0);
+  EXPECT_GT(b, 0.0);
+  EXPECT_LT(std::fabs(a - b), 3.0 * std::sqrt(ea * ea + eb * eb)) << "LAMMPS " << a << " +- " << ea << ", own " << b
+                                                                   << " +- " << eb;
+  std::filesystem::remove_all(dir);
+}

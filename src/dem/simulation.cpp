@@ -41,6 +41,8 @@ int thread_count(int requested) {
 
 }  // namespace
 
+int default_thread_count() { return thread_count(0); }
+
 double shortest_contact_time(const Particles& p, const ContactParameters& c) {
   double mmin = 1.0;
   if (!p.mass.empty()) mmin = *std::min_element(p.mass.begin(), p.mass.end());

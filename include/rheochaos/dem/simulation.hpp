@@ -131,6 +131,9 @@ class Simulation {
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),
 // and the check that dt resolves it: throws std::invalid_argument naming dt and t_c if
 // dt > t_c / min_steps_per_contact.
+// Threads the loops use when SimulationSettings::threads is 0 (OpenMP default; 1 without OpenMP).
+[[nodiscard]] int default_thread_count();
+
 [[nodiscard]] double shortest_contact_time(const Particles& p, const ContactParameters& c);
 void check_time_step(double dt, double contact_time, double min_steps_per_contact = 10.0);
 

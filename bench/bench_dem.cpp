@@ -1,0 +1,152 @@
+// DEM performance: particle-steps per second of Lees–Edwards shear at φ = 0.80 (k = η = 1,
+// μ = 2, dt = 0.05, skin 0.3, γ̇ = 0.01) for N = 2000 and 8000, serial and on all cores; and
+// Debian's LAMMPS (/usr/bin/lmp, gran/hooke/history, fix deform remap v) on the identical
+// system and protocol in the same run (its "Loop time"), so that the ratio is measured on one
+// machine at one moment. Peak memory of an N = 10^5 system is reported as a counter.
+//
+//   ./bench_dem --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include "rheochaos/dem/lammps.hpp"
+#include "rheochaos/dem/protocols.hpp"
+
+
+namespace dem = rheochaos::dem;
+
+namespace {
+
+const dem::Packing& packing(std::size_t n) {
+  static std::map<std::size_t, dem::Packing> cache;
+  auto it = cache.find(n);
+  if (it == cache.end()) {
+    dem::PackingSettings s;
+    s.particles = n;
+    s.phi = 0.80;
+    s.seed = 1;
+    it = cache.emplace(n, dem::prepare_packing(s)).first;
+  }
+  return it->second;
+}
+
+constexpr double rate = 0.01;
+constexpr std::uint64_t steps_per_iteration = 500;
+
+double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+// Counters: particle_steps_per_s per wall-clock second; per_cpu_s per CPU second of the
+// process (all threads) — on a machine shared with other jobs the two differ, and the CPU-time
+// figure is the one comparable between runs.
+void BM_DemShear(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const auto& pk = packing(n);
+  dem::SimulationSettings s;
+  s.threads = threads;
+  dem::Simulation sim(pk.particles, pk.box, s);
+  sim.set_shear_rate(rate, true);
+  sim.run(200);  // leave the start-up
+  double wall = 0.0, cpu = 0.0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = process_cpu_seconds();
+    sim.run(steps_per_iteration);
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    wall += w;
+    cpu += process_cpu_seconds() - c0;
+    state.SetIterationTime(w);
+  }
+  const double ps = static_cast<double>(state.iterations() * steps_per_iteration * n);
+  state.counters["particle_steps_per_s"] = ps / wall;
+  state.counters["per_cpu_s"] = ps / cpu;
+  state.counters["threads"] = threads > 0 ? threads : dem::default_thread_count();
+  state.counters["neighbor_builds"] = static_cast<double>(sim.neighbor_builds());
+}
+
+// Debian's LAMMPS, serial, on the same packing and protocol: steps_per_iteration + 200 steps,
+// timed by LAMMPS itself ("Loop time", setup excluded). Skipped if /usr/bin/lmp is missing.
+void BM_LammpsShear(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  if (!std::filesystem::exists("/usr/bin/lmp")) {
+    state.SkipWithError("/usr/bin/lmp not installed");
+    return;
+  }
+  const auto& pk = packing(n);
+  const auto dir = std::filesystem::temp_directory_path() / ("rheochaos-bench-lmp-" + std::to_string(n));
+  std::filesystem::create_directories(dir);
+  dem::LammpsDeckSettings ls;
+  ls.rate = rate;
+  ls.dt = 0.05;
+  const std::uint64_t steps = 4 * steps_per_iteration;
+  ls.strain = static_cast<double>(steps) * rate * ls.dt;
+  ls.thermo_every = steps;
+  const auto deck = dem::export_lammps(pk.particles, pk.box, ls);
+  std::ofstream(dir / "data.dem") << deck.data;
+  std::ofstream(dir / "in.dem") << deck.input;
+  double loop_seconds = 0.0, cpu_seconds = 0.0;  // LAMMPS' Loop time and Loop time × "% CPU use"
+  std::uint64_t total_steps = 0;
+  for (auto _ : state) {
+    const std::string cmd = "cd " + dir.string() + " && OMP_NUM_THREADS=1 /usr/bin/lmp -in in.dem -log log.lammps -screen none";
+    if (std::system(cmd.c_str()) != 0) {
+      state.SkipWithError("lmp failed");
+      return;
+    }
+    std::ifstream log(dir / "log.lammps");
+    std::string line;
+    double t = -1.0, cpu_use = -1.0;
+    while (std::getline(log, line)) {
+      if (line.rfind("Loop time of ", 0) == 0) t = std::stod(line.substr(13));
+      const auto pos = line.find("% CPU use");
+      if (pos != std::string::npos) cpu_use = std::stod(line.substr(0, pos));
+    }
+    if (t <= 0.0) {
+      state.SkipWithError("no Loop time in log.lammps");
+      return;
+    }
+    state.SetIterationTime(t);
+    loop_seconds += t;
+    cpu_seconds += t * (cpu_use > 0.0 ? cpu_use / 100.0 : 1.0);
+    total_steps += deck.steps;
+  }
+  state.counters["particle_steps_per_s"] = static_cast<double>(total_steps) * static_cast<double>(n) / loop_seconds;
+  state.counters["per_cpu_s"] = static_cast<double>(total_steps) * static_cast<double>(n) / cpu_seconds;
+  state.counters["threads"] = 1;
+  std::filesystem::remove_all(dir);
+}
+
+long peak_rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// Memory: an N = 10^5 sheared system (preparation included in the peak).
+void BM_DemMemory100k(benchmark::State& state) {
+  const auto& pk = packing(100000);
+  for (auto _ : state) {
+    dem::SimulationSettings s;
+    dem::Simulation sim(pk.particles, pk.box, s);
+    sim.set_shear_rate(rate, true);
+    sim.run(20);
+  }
+  state.counters["peak_rss_MB"] = static_cast<double>(peak_rss_kb()) / 1024.0;
+}
+
+}  // namespace
+
+BENCHMARK(BM_DemShear)->Args({2000, 1})->Args({2000, 0})->Args({8000, 1})->Args({8000, 0})
+    ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_LammpsShear)->Arg(2000)->Arg(8000)->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DemMemory100k)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -1,2 +1,2 @@
 rheochaos_add_test(test_pde_unit unit test_pde_jacobian.cpp test_pde_settings.cpp)
-rheochaos_add_test(test_pde_validation validation test_pde_linear.cpp)
+rheochaos_add_test(test_pde_validation validation test_pde_linear.cpp test_pde_consistency.cpp)

@@ -2,6 +2,7 @@
 // input answered with one line and exit code 2.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -161,7 +162,12 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"flowcurve --law table --law-table /nonexistent/a.csv", "/nonexistent/a.csv"},
                       BadInput{"stability --bogus-flag 3", "--bogus-flag"},
                       BadInput{"teleport", "teleport"},
-                      BadInput{"", "subcommand"}));
+                      BadInput{"", "subcommand"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) {
+      std::string name = std::to_string(info.index) + "_";
+      for (char ch : info.param.args) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
 
 TEST(CliConfigErrors, MalformedAndMisspelledTomlKeys) {
   const auto dir = temp_dir("badtoml");

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "rheochaos/analysis/discrete_spectrum.hpp"
@@ -81,7 +82,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{BoundaryCondition::periodic_rate, StationaryState::flow, 0.7975, 0.17},
                       Case{BoundaryCondition::periodic_rate, StationaryState::flow, 0.79, 0.5},
                       Case{BoundaryCondition::stress_both_walls, StationaryState::jammed, 0.8035, 0.3},  // jam stable
-                      Case{BoundaryCondition::stress_top, StationaryState::jammed, 0.7975, 0.17}));      // unstable
+                      Case{BoundaryCondition::stress_top, StationaryState::jammed, 0.7975, 0.17}),       // unstable
+    [](const ::testing::TestParamInfo<Case>& info) {
+      return std::string(model::to_string(info.param.bc)) +
+             (info.param.state == StationaryState::flow ? "_flow_" : "_jammed_") + std::to_string(info.index);
+    });
 
 TEST(DiscreteSpectrumGrid, FiniteDifferenceModesAreEigenvectors) {
   // The grid modes and effective wavenumbers themselves, checked against the matrix.

@@ -172,9 +172,9 @@ void Simulation::set_wall_geometry_from_state() {
   wall_gap_ = top - bottom;
 }
 
-void Simulation::compute_forces() { evaluate_forces(false); }
+void Simulation::compute_forces() { evaluate_forces(false, false); }
 
-void Simulation::evaluate_forces(bool update_history) {
+void Simulation::evaluate_forces(bool update_history, bool kick) {
   const ContactParameters& c = settings_.contact;
   const NormalSpringDashpot normal{c.k_n, c.eta_n, c.clip_attractive};
   const TangentialCundallStrack tangential{c.k_t, c.eta_t, c.mu};
@@ -196,9 +196,24 @@ void Simulation::evaluate_forces(bool update_history) {
   const double* mass = p_.mass.data();
   const Group* grp = p_.group.data();
   const Box box = box_;
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
+  const std::uint32_t* off = pairs_.offsets.data();
+  const std::uint32_t* inc = pairs_.incident.data();
+  double* fx = p_.fx.data();
+  double* fy = p_.fy.data();
+  double* tq = p_.torque.data();
+  double* kvx = p_.vx.data();
+  double* kvy = p_.vy.data();
+  double* kom = p_.omega.data();
+  const double* inertia = p_.inertia.data();
+  const double hdt = 0.5 * dt;
   const int nt = thread_count(settings_.threads);
   (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
+  // one parallel region: contact loop over pairs, then (after the implicit barrier) the gather
+  // over particles in a fixed order, fused with the second half-kick of velocity Verlet
+#pragma omp parallel num_threads(nt)
+  {
+#pragma omp for schedule(static)
   for (std::ptrdiff_t q = 0; q < m; ++q) {
     const std::uint32_t i = first[q];
     const std::uint32_t j = second[q];
@@ -237,13 +252,7 @@ void Simulation::evaluate_forces(bool update_history) {
     pft[q] = ft;
     state[q] = sliding ? 2 : 1;
   }
-  const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const std::uint32_t* off = pairs_.offsets.data();
-  const std::uint32_t* inc = pairs_.incident.data();
-  double* fx = p_.fx.data();
-  double* fy = p_.fy.data();
-  double* tq = p_.torque.data();
-#pragma omp parallel for schedule(static) num_threads(nt)
+#pragma omp for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     double sx = 0.0, sy = 0.0, st = 0.0;
     for (std::uint32_t s = off[i]; s < off[i + 1]; ++s) {
@@ -261,7 +270,14 @@ void Simulation::evaluate_forces(bool update_history) {
     fx[i] = sx;
     fy[i] = sy;
     tq[i] = -rad[i] * st;
+    if (kick && grp[i] == Group::free) {
+      const double im = 1.0 / mass[i];
+      kvx[i] += sx * im * hdt;
+      kvy[i] += sy * im * hdt;
+      kom[i] += tq[i] / inertia[i] * hdt;
+    }
   }
+  }  // omp parallel
   wall_force_ = 0.0;
   if (wall_.enabled) {
     for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -353,31 +369,12 @@ void Simulation::integrate_first_half() {
 }
 
 void Simulation::integrate_second_half() {
+  // the free particles were kicked in the gather loop; here the rigid wall
+  if (!wall_.enabled) return;
   const double hdt = 0.5 * settings_.dt;
-  if (wall_.enabled) wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
-  const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  double* vx = p_.vx.data();
-  double* vy = p_.vy.data();
-  double* om = p_.omega.data();
-  const double* fx = p_.fx.data();
-  const double* fy = p_.fy.data();
-  const double* tq = p_.torque.data();
-  const double* mass = p_.mass.data();
-  const double* inertia = p_.inertia.data();
-  const Group* grp = p_.group.data();
-  const double wall_v = wall_.velocity;
-  const int nt = thread_count(settings_.threads);
-  (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (grp[i] == Group::free) {
-      const double im = 1.0 / mass[i];
-      vx[i] += fx[i] * im * hdt;
-      vy[i] += fy[i] * im * hdt;
-      om[i] += tq[i] / inertia[i] * hdt;
-    } else if (grp[i] == Group::wall) {
-      vx[i] = wall_v;
-    }
+  wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.group[i] == Group::wall) p_.vx[i] = wall_.velocity;
   }
 }
 
@@ -390,7 +387,7 @@ bool Simulation::needs_rebuild() const {
 void Simulation::step() {
   integrate_first_half();
   if (needs_rebuild()) rebuild_neighbors();
-  evaluate_forces(true);
+  evaluate_forces(true, true);
   integrate_second_half();
   ++steps_;
 }

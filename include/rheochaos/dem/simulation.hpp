@@ -104,7 +104,7 @@ class Simulation {
   void rebuild_neighbors();
 
  private:
-  void evaluate_forces(bool update_history);
+  void evaluate_forces(bool update_history, bool kick);
   void integrate_first_half();
   void integrate_second_half();
   [[nodiscard]] bool needs_rebuild() const;

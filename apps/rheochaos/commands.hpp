@@ -8,5 +8,6 @@ void register_flowcurve(CLI::App& app, Registry& registry);
 void register_stability(CLI::App& app, Registry& registry);
 void register_phase_diagram(CLI::App& app, Registry& registry);
 void register_dem(CLI::App& app, Registry& registry);
+void register_integrate(CLI::App& app, Registry& registry);
 
 }  // namespace rheochaos::cli

@@ -1,0 +1,352 @@
+// `rheochaos integrate` as a user meets it: the files it writes, the JSON summary, stop by
+// signal and --resume matching an uninterrupted run, and bad input answered with one line,
+// exit code 2 and no files.
+#include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "rheochaos/io/checkpoint.hpp"
+#include "rheochaos/io/hdf5_field_writer.hpp"
+#include "rheochaos/io/time_series_writer.hpp"
+#include "run_process.hpp"
+
+using nlohmann::json;
+using rheochaos::testing::run_shell;
+using rheochaos::testing::slurp;
+using rheochaos::testing::temp_dir;
+namespace io = rheochaos::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string cli = RHEOCHAOS_CLI_PATH;
+
+// A small case in the unstable window with oscillating <gdot> (period about 4), 0.1-0.3 s.
+const std::string base =
+    "integrate --relaxation absolute --phi 0.7975 --gamma 1e-3 --sigma 0.15 --length 10 --points 48 "
+    "--t-end 30 --rtol 1e-8 --atol 1e-10";
+constexpr double rtol = 1e-8;
+
+rheochaos::testing::ProcessResult integrate(const std::string& args) { return run_shell(cli + " " + base + " " + args); }
+
+std::string quoted(const fs::path& p) {
+  std::string text(1, '\'');
+  text += p.string();
+  text += '\'';
+  return text;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::fabs(x));
+  return m;
+}
+
+// Resumed and uninterrupted runs agree to the integration tolerance: the solver restarts at
+// order 1 from the checkpoint, so they differ by the global error of a tolerance-controlled BDF
+// run (observed ~1e2 rtol relative to the series' scale; CVODE and IDA differ by as much).
+// Allowed: 1e3 rtol relative to the scale of each quantity.
+void expect_same_run(const fs::path& a, const fs::path& b) {
+  const auto ta = io::read_time_series(a / "time_series.csv");
+  const auto tb = io::read_time_series(b / "time_series.csv");
+  ASSERT_EQ(ta.size(), tb.size());
+  std::vector<double> scale_g, scale_s;
+  for (const auto& r : ta) {
+    scale_g.push_back(r.mean_gdot);
+    scale_s.push_back(r.sigma_max);
+  }
+  const double tol_g = 1e3 * rtol * max_abs(scale_g), tol_s = 1e3 * rtol * max_abs(scale_s);
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    EXPECT_EQ(ta[i].t, tb[i].t) << "row " << i;
+    EXPECT_NEAR(ta[i].mean_gdot, tb[i].mean_gdot, tol_g) << "t = " << ta[i].t;
+    EXPECT_NEAR(ta[i].wall_velocity, tb[i].wall_velocity, 10 * tol_g) << "t = " << ta[i].t;  // L = 10
+    EXPECT_NEAR(ta[i].sigma_max, tb[i].sigma_max, tol_s) << "t = " << ta[i].t;
+  }
+  const auto fa = io::read_field_file(a / "fields.h5");
+  const auto fb = io::read_field_file(b / "fields.h5");
+  ASSERT_EQ(fa.t, fb.t);
+  ASSERT_EQ(fa.sigma.size(), fb.sigma.size());
+  const double tol_field = 1e3 * rtol * max_abs(fa.sigma);
+  double worst = 0;
+  for (std::size_t i = 0; i < fa.sigma.size(); ++i) worst = std::max(worst, std::fabs(fa.sigma[i] - fb.sigma[i]));
+  EXPECT_LE(worst, tol_field);
+}
+
+int count_rows(const fs::path& csv) {
+  try {
+    return static_cast<int>(io::read_time_series(csv).size());
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+}  // namespace
+
+TEST(CliIntegrate, WritesTimeSeriesFieldsCheckpointAndJsonSummary) {
+  const auto dir = temp_dir("integrate");
+  const auto result = integrate("--output " + quoted(dir / "run") + " --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "") << "stderr is not a terminal: no progress bar";
+  const auto j = json::parse(result.out);
+  EXPECT_EQ(j.at("t_end").get<double>(), 30.0);
+  EXPECT_FALSE(j.at("stopped").get<bool>());
+  EXPECT_GT(j.at("steps").get<long>(), 0);
+  EXPECT_GT(j.at("rhs_evals").get<long>(), j.at("steps").get<long>() / 2);
+
+  const auto rows = io::read_time_series(dir / "run" / "time_series.csv");
+  ASSERT_EQ(rows.size(), 31u);  // t = 0, 1, …, 30
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].t, static_cast<double>(i));
+    EXPECT_LE(rows[i].sigma_min, rows[i].sigma_max);
+    EXPECT_LE(rows[i].gdot_min, rows[i].mean_gdot);
+    EXPECT_GE(rows[i].gdot_max, rows[i].mean_gdot);
+    EXPECT_NEAR(rows[i].wall_velocity, 10.0 * rows[i].mean_gdot, 1e-12 * std::fabs(rows[i].wall_velocity));
+    if (i > 0) {
+      EXPECT_GE(rows[i].steps, rows[i - 1].steps);
+    }
+    if (rows[i].t >= 15.0) {
+      sum += rows[i].mean_gdot;
+      ++n;
+    }
+  }
+  EXPECT_EQ(rows.back().steps, j.at("steps").get<double>());
+  const double mean = sum / n;
+  for (const auto& r : rows) {
+    if (r.t >= 15.0) sum2 += (r.mean_gdot - mean) * (r.mean_gdot - mean);
+  }
+  EXPECT_EQ(j.at("samples").get<int>(), n);
+  EXPECT_NEAR(j.at("mean_gdot").get<double>(), mean, 1e-14);
+  EXPECT_NEAR(j.at("std_gdot").get<double>(), std::sqrt(sum2 / n), 1e-14);
+  EXPECT_GT(j.at("std_gdot").get<double>(), 1e-3) << "the case should oscillate";
+
+  const auto fields = io::read_field_file(dir / "run" / "fields.h5");
+  EXPECT_EQ(fields.rows(), 31u);
+  EXPECT_EQ(fields.points(), 48u);
+  EXPECT_EQ(fields.y.front(), 0.0);
+  EXPECT_DOUBLE_EQ(fields.y.back(), 10.0);
+  const auto attribute = [&](const std::string& name) {
+    const auto v = io::find_attribute(fields.attributes, name);
+    return v ? io::to_text(*v) : std::string("<missing>");
+  };
+  EXPECT_EQ(attribute("phi"), "0.7975");
+  EXPECT_EQ(attribute("sigma"), "0.15");
+  EXPECT_EQ(attribute("gamma"), "0.001");
+  EXPECT_EQ(attribute("bc"), "walls");
+  EXPECT_EQ(attribute("scheme"), "fd2");
+  EXPECT_EQ(attribute("integrator"), "cvode");
+  EXPECT_EQ(attribute("rtol"), "1e-08");
+  EXPECT_EQ(attribute("points"), "48");
+  for (const char* key : {"law", "rheochaos_version", "hdf5_version", "sundials_version", "fftw_version", "state_description"}) {
+    EXPECT_NE(attribute(key), "<missing>") << key;
+  }
+  // Row 5 of the fields agrees with row 5 of the time series.
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < 48; ++i) {
+    lo = std::min(lo, fields.sigma[5 * 48 + i]);
+    hi = std::max(hi, fields.sigma[5 * 48 + i]);
+  }
+  EXPECT_EQ(lo, rows[5].sigma_min);
+  EXPECT_EQ(hi, rows[5].sigma_max);
+
+  const auto checkpoint = io::load_checkpoint(dir / "run" / "checkpoint.h5");
+  EXPECT_EQ(checkpoint.t, 30.0);
+  const auto summary = json::parse(slurp(dir / "run" / "summary.json"));
+  EXPECT_EQ(summary.at("mean_gdot"), j.at("mean_gdot"));
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, StopThenResumeMatchesAnUninterruptedRun) {
+  const auto dir = temp_dir("resume");
+  ASSERT_EQ(integrate("--output " + quoted(dir / "whole")).exit_code, 0);
+  const auto stopped = integrate("--output " + quoted(dir / "split") + " --stop-after 12");
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
+  EXPECT_NE(stopped.err.find("--resume"), std::string::npos) << stopped.err;
+  EXPECT_EQ(stopped.err_lines(), 1) << stopped.err;
+  EXPECT_EQ(io::load_checkpoint(dir / "split" / "checkpoint.h5").t, 11.0);  // rows t = 0 … 11
+  EXPECT_EQ(count_rows(dir / "split" / "time_series.csv"), 12);
+  const auto resumed = integrate("--output " + quoted(dir / "split") + " --resume --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto j = json::parse(resumed.out);
+  EXPECT_EQ(j.at("resumed_from").get<double>(), 11.0);
+  EXPECT_EQ(j.at("t_end").get<double>(), 30.0);
+  expect_same_run(dir / "whole", dir / "split");
+  const auto whole = json::parse(slurp(dir / "whole" / "summary.json"));
+  EXPECT_NEAR(j.at("mean_gdot").get<double>(), whole.at("mean_gdot").get<double>(), 1e3 * rtol * 0.06);
+  // Resuming a finished run changes nothing.
+  const auto before = slurp(dir / "split" / "time_series.csv");
+  const auto again = integrate("--output " + quoted(dir / "split") + " --resume");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  const auto after = io::read_time_series(dir / "split" / "time_series.csv");
+  EXPECT_EQ(after.size(), 31u);
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, IdaStopThenResumeMatchesAnUninterruptedRun) {
+  const auto dir = temp_dir("resume-ida");
+  ASSERT_EQ(integrate("--integrator ida --output " + quoted(dir / "whole")).exit_code, 0);
+  EXPECT_EQ(integrate("--integrator ida --output " + quoted(dir / "split") + " --stop-after 7").exit_code, 130);
+  ASSERT_EQ(integrate("--integrator ida --output " + quoted(dir / "split") + " --resume").exit_code, 0);
+  expect_same_run(dir / "whole", dir / "split");
+  fs::remove_all(dir);
+}
+
+// A real SIGINT (and SIGTERM) sent while the run is going: checkpoint, exit 130 (143), every
+// row written so far intact, and --resume finishes it like an uninterrupted run.
+TEST(CliIntegrate, SignalWritesACheckpointAndResumeFinishesTheRun) {
+  const auto dir = temp_dir("signal");
+  const std::string slow = " --max-step 1e-3";  // ~30000 steps: long enough to interrupt
+  ASSERT_EQ(integrate(slow + " --output " + quoted(dir / "whole")).exit_code, 0);
+  for (int signal_number : {SIGINT, SIGTERM}) {
+    const auto out = dir / ("split-" + std::to_string(signal_number));
+    const auto log = dir / ("log-" + std::to_string(signal_number));
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      const std::string command = "exec " + cli + " " + base + slow + " --output " + quoted(out);
+      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (count_rows(out / "time_series.csv") < 4 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_GE(count_rows(out / "time_series.csv"), 4);
+    ::kill(child, signal_number);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "killed instead of a clean stop: " << slurp(log);
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number) << slurp(log);
+    const auto checkpoint = io::load_checkpoint(out / "checkpoint.h5");
+    const auto rows = io::read_time_series(out / "time_series.csv");
+    ASSERT_FALSE(rows.empty());
+    EXPECT_LT(checkpoint.t, 30.0) << "the signal came too late to test anything";
+    EXPECT_EQ(rows.back().t, checkpoint.t) << "the checkpoint is the last complete row";
+    EXPECT_EQ(io::read_field_file(out / "fields.h5").rows(), rows.size());
+    const auto resumed = run_shell(cli + " " + base + slow + " --output " + quoted(out) + " --resume");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    expect_same_run(dir / "whole", out);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, ResumeRefusesACheckpointOfADifferentRunAndTouchesNothing) {
+  const auto dir = temp_dir("mismatch");
+  const auto out = dir / "run";
+  ASSERT_EQ(integrate("--output " + quoted(out) + " --stop-after 3").exit_code, 130);
+  const auto series = slurp(out / "time_series.csv");
+  const auto fields_size = fs::file_size(out / "fields.h5");
+  const auto result = integrate("--output " + quoted(out) + " --resume --sigma 0.16");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_EQ(result.err_lines(), 1) << result.err;
+  EXPECT_NE(result.err.find("sigma = 0.15 there, 0.16 here"), std::string::npos) << result.err;
+  const auto grid = integrate("--output " + quoted(out) + " --resume --points 64");
+  EXPECT_EQ(grid.exit_code, 2);
+  EXPECT_NE(grid.err.find("points = 48 there, 64 here"), std::string::npos) << grid.err;
+  EXPECT_EQ(slurp(out / "time_series.csv"), series);
+  EXPECT_EQ(fs::file_size(out / "fields.h5"), fields_size);
+  // A damaged checkpoint is refused too.
+  { std::ofstream(out / "checkpoint.h5") << "garbage"; }
+  const auto damaged = integrate("--output " + quoted(out) + " --resume");
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_NE(damaged.err.find("checkpoint.h5"), std::string::npos) << damaged.err;
+  EXPECT_EQ(slurp(out / "time_series.csv"), series);
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, BadInputIsOneLineExitTwoAndNoFiles) {
+  const auto dir = temp_dir("bad");
+  { std::ofstream(dir / "garbage.csv") << "sigma,w\n0.1,abc\n"; }
+  { std::ofstream(dir / "short.csv") << "sigma,w\n0.1,0.1\n0.1,0.1\n"; }
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--points 2", "too coarse"},
+      {"--scheme fd4 --points 6", "too coarse"},
+      {"--length 0", "L"},
+      {"--length -2", "L"},
+      {"--t-end 0", "t_end"},
+      {"--t-end -1", "t_end"},
+      {"--rtol 0.5", "rtol"},
+      {"--rtol 0", "rtol"},
+      {"--atol 0", "atol"},
+      {"--atol -1e-9", "atol"},
+      {"--phi 0.81 --sigma 0.3 --initial flow", "no flowing state"},
+      {"--initial " + quoted(dir / "missing.csv"), "missing.csv"},
+      {"--initial " + quoted(dir / "garbage.csv"), "garbage.csv"},
+      {"--initial " + quoted(dir / "short.csv"), "short.csv"},
+      {"--bc rate", "--rate"},
+      {"--bc plate --plate-mass 0", "plate mass"},
+      {"--scheme fd5", "scheme"},
+      {"--resume", "checkpoint"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const auto out = dir / "out";
+    const auto result = integrate(args + " --output " + quoted(out));
+    EXPECT_EQ(result.exit_code, 2) << args << ": " << result.err;
+    EXPECT_EQ(result.err_lines(), 1) << args << ": " << result.err;
+    EXPECT_NE(result.err.find(needle), std::string::npos) << args << ": " << result.err;
+    EXPECT_EQ(result.out, "") << args;
+    EXPECT_FALSE(fs::exists(out)) << args << ": output directory created for bad input";
+    fs::remove_all(out);
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, ConfigFileWithFlagOverrides) {
+  const auto dir = temp_dir("config");
+  {
+    std::ofstream(dir / "run.toml") << "[model]\nphi = 0.7975\ngamma = 1e-3\nrelaxation = \"absolute\"\n"
+                                       "[run]\nsigma = 0.2\nlength = 5.0\npoints = 32\nt_end = 4.0\n"
+                                       "output_interval = 0.5\n";
+  }
+  const auto result = run_shell(cli + " integrate --config " + quoted(dir / "run.toml") + " --sigma 0.25 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto j = json::parse(result.out);
+  EXPECT_EQ(j.at("sigma").get<double>(), 0.25);  // the flag wins
+  EXPECT_EQ(j.at("t_end").get<double>(), 4.0);   // from the file
+  EXPECT_EQ(j.at("samples").get<int>(), 5);      // t = 2, 2.5, …, 4
+  const auto unknown = run_shell(cli + " integrate --config " + quoted(dir / "run.toml") + " --no-such-flag");
+  EXPECT_EQ(unknown.exit_code, 2);
+  fs::remove_all(dir);
+}
+
+TEST(CliIntegrate, InitialProfileFromAFieldFileOrATable) {
+  const auto dir = temp_dir("profile");
+  ASSERT_EQ(integrate("--t-end 3 --output " + quoted(dir / "first")).exit_code, 0);
+  const auto first = io::read_field_file(dir / "first" / "fields.h5");
+  const std::size_t n = first.points(), last = first.rows() - 1;
+  // Continue from the last row of the field file, unperturbed: row 0 is that state.
+  ASSERT_EQ(integrate("--t-end 1 --perturbation none --initial " + quoted(dir / "first" / "fields.h5") +
+                      " --output " + quoted(dir / "second")).exit_code, 0);
+  const auto second = io::read_field_file(dir / "second" / "fields.h5");
+  for (std::size_t i = 1; i + 1 < n; ++i) {  // interior nodes (walls are fixed at sigma_0)
+    EXPECT_NEAR(second.sigma[i], first.sigma[last * n + i], 1e-15) << i;
+    EXPECT_NEAR(second.w[i], first.w[last * n + i], 1e-15) << i;
+  }
+  // A (y, sigma, w) table on a coarser grid is interpolated linearly onto the nodes.
+  {
+    std::ofstream table(dir / "profile.csv");
+    table << "y,sigma,w\n0,0.15,0.15\n5,0.20,0.19\n10,0.15,0.15\n";
+  }
+  ASSERT_EQ(integrate("--t-end 1 --perturbation none --initial " + quoted(dir / "profile.csv") + " --output " +
+                      quoted(dir / "third")).exit_code, 0);
+  const auto third = io::read_field_file(dir / "third" / "fields.h5");
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double y = third.y[i];
+    const double expected_w = y <= 5 ? 0.15 + 0.04 * y / 5 : 0.19 - 0.04 * (y - 5) / 5;
+    EXPECT_NEAR(third.w[i], expected_w, 1e-12) << "y = " << y;
+  }
+  fs::remove_all(dir);
+}

@@ -26,10 +26,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "rheochaos/dem/fields.hpp"
 #include "rheochaos/dem/lammps.hpp"
 #include "rheochaos/dem/protocols.hpp"
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/csv_writer.hpp"
+#include "rheochaos/io/hdf5_field_writer.hpp"
 #include "rheochaos/io/progress_bar.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
 #include "rheochaos/model/validation.hpp"
@@ -279,6 +281,59 @@ std::unique_ptr<io::ProgressBar> progress_bar(bool json, double end) {
                                            json ? io::ProgressBar::Mode::never : io::ProgressBar::Mode::automatic);
 }
 
+
+// ---- coarse-grained fields: profiles in fields.h5 (the model's field format, with
+// sigma = σ_xy(y), w = Coulomb-limit fraction(y), gdot = ∂v_x/∂y), optional 2D maps as CSV ----
+struct FieldOutput {
+  double every = 0.0;  // in the run's clock (strain for shear, time for stress); 0: off
+  int bins = 16;
+  int map_cells = 0;   // > 0: also stress_map_<k>.csv with map_cells × map_cells cells
+  std::optional<io::Hdf5FieldWriter> h5;
+  std::filesystem::path dir;
+  double next = 0.0;
+  int maps = 0;
+  io::Metadata meta;
+
+  void open(const std::filesystem::path& d, const dem::Simulation& sim, const io::Attributes& attrs, double clock,
+            bool resume) {
+    if (every <= 0.0) return;
+    dir = d;
+    const auto prof = dem::gradient_profiles(sim, bins);
+    if (resume && std::filesystem::exists(dir / "fields.h5")) {
+      h5.emplace(io::Hdf5FieldWriter::reopen(dir / "fields.h5", clock, prof.y.size()));
+    } else {
+      h5.emplace(dir / "fields.h5", prof.y, attrs);
+    }
+    next = (std::floor(clock / every + 1e-9) + (resume ? 1.0 : 0.0)) * every;
+    maps = static_cast<int>(std::llround(next / every));
+  }
+  void maybe_write(const dem::Simulation& sim, double clock) {
+    if (!h5 || clock + 1e-9 * every < next) return;
+    const auto prof = dem::gradient_profiles(sim, bins);
+    h5->append(clock, prof.sigma_xy, prof.sliding, prof.gamma_dot);
+    if (map_cells > 0) {
+      const auto m = dem::stress_map(sim, map_cells, map_cells);
+      auto md = meta;
+      md.emplace_back("clock", format_value(clock));
+      io::CsvWriter csv(dir / ("stress_map_" + std::to_string(maps) + ".csv"), {"x", "y", "sigma_xy", "pressure"}, md);
+      for (int cy = 0; cy < m.ny; ++cy) {
+        for (int cx = 0; cx < m.nx; ++cx) {
+          const auto c = static_cast<std::size_t>(cy * m.nx + cx);
+          csv.write_row({m.x0 + (cx + 0.5) * m.dx, m.y0 + (cy + 0.5) * m.dy, m.sigma_xy[c], m.pressure[c]});
+        }
+      }
+    }
+    ++maps;
+    next += every;
+  }
+};
+
+io::Attributes to_attributes(const io::Metadata& meta) {
+  io::Attributes a;
+  for (const auto& [k, v] : meta) a.push_back({k, v});
+  return a;
+}
+
 // ---- dem collide -----------------------------------------------------------------------------
 struct CollideOptions {
   CommonOptions common;
@@ -333,6 +388,9 @@ struct ShearOptions {
   double checkpoint_strain = 0.0;  // 0: none
   double stop_after_strain = 0.0;  // testing/interruption: stop (with a checkpoint) at this strain
   bool resume = false;
+  double fields_every = 0.0;
+  int field_bins = 16;
+  int map_cells = 0;
 };
 
 io::Metadata shear_parameters(const ShearOptions& o) {
@@ -377,6 +435,10 @@ int run_shear(const ShearOptions& o) {
     throw std::invalid_argument("--checkpoint-strain needs --output DIR");
   }
   model::require_non_negative("--checkpoint-strain", o.checkpoint_strain);
+  model::require_non_negative("--fields-every", o.fields_every);
+  if (o.fields_every > 0.0 && o.common.output_dir.empty()) throw std::invalid_argument("--fields-every needs --output DIR");
+  if (o.fields_every > 0.0 && o.field_bins < 2) throw std::invalid_argument("--field-bins must be >= 2");
+  if (o.map_cells < 0) throw std::invalid_argument("--map-cells must be >= 0");
   if (o.blocks < 2) throw std::invalid_argument("--blocks must be >= 2, got " + std::to_string(o.blocks));
   dem::ShearSettings sh;
   sh.rate = o.rate;
@@ -408,11 +470,25 @@ int run_shear(const ShearOptions& o) {
     sim.restore(snap);
   }
   if (!o.common.output_dir.empty()) dir = prepare_output_dir(o.common.output_dir);
+  FieldOutput fields;
+  fields.every = o.fields_every;
+  fields.bins = o.field_bins;
+  fields.map_cells = o.map_cells;
+  fields.meta = run_metadata("shear", o.system, o.contact);
+  if (o.fields_every > 0.0) {
+    auto attrs = to_attributes(fields.meta);
+    attrs.push_back({"rate", o.rate});
+    attrs.push_back({"time_axis", std::string("t is the strain")});
+    attrs.push_back({"fields", std::string("sigma = sigma_xy(y), w = Coulomb-limit fraction(y), gdot = dv_x/dy")});
+    for (const auto& a : io::provenance_attributes()) attrs.push_back(a);
+    fields.open(dir, sim, attrs, sim.strain(), checkpoint.has_value());
+  }
 
   // 2. run
   const double dt = settings.dt;
   const auto steps_per_strain = 1.0 / (std::fabs(o.rate) * dt);
   dem::ShearHooks hooks;
+  if (o.fields_every > 0.0) hooks.on_step = [&](const dem::Simulation& s) { fields.maybe_write(s, std::fabs(s.strain())); };
   auto bar = progress_bar(o.common.json, o.strain);
   hooks.on_progress = [&](double f) { bar->update(f * o.strain); };
   bool stopped = false;
@@ -552,12 +628,18 @@ struct StressOptions {
   double layer = 1.5;
   double wall_mass = 0.0;
   std::uint64_t sample_every = 20;
+  double fields_every = 0.0;
+  int field_bins = 16;
+  int map_cells = 0;
 };
 
 int run_stress(const StressOptions& o) {
   model::require_positive("--t-end", o.t_end);
   model::require_finite("--sigma", o.sigma);
   if (o.sample_every == 0) throw std::invalid_argument("--sample-every must be >= 1");
+  model::require_non_negative("--fields-every", o.fields_every);
+  if (o.fields_every > 0.0 && o.common.output_dir.empty()) throw std::invalid_argument("--fields-every needs --output DIR");
+  if (o.fields_every > 0.0 && o.field_bins < 2) throw std::invalid_argument("--field-bins must be >= 2");
   const auto settings = simulation_settings(o.system, o.contact);
   const dem::Packing periodic = build_packing(o.system);
   const dem::Packing walls = dem::make_wall_geometry(periodic, dem::WallSetup{o.layer});
@@ -580,8 +662,22 @@ int run_stress(const StressOptions& o) {
     meta.emplace_back("source", "dem: mean_gdot = V_wall/H, wall_velocity = V_wall, sigma_* = applied sigma");
     series.emplace(dir / "time_series.csv", meta);
   }
+  FieldOutput fields;
+  fields.every = o.fields_every;
+  fields.bins = o.field_bins;
+  fields.map_cells = o.map_cells;
+  fields.meta = run_metadata("stress", o.system, o.contact);
+  if (o.fields_every > 0.0) {
+    auto attrs = to_attributes(fields.meta);
+    attrs.push_back({"sigma", o.sigma});
+    attrs.push_back({"fields", std::string("sigma = sigma_xy(y), w = Coulomb-limit fraction(y), gdot = dv_x/dy")});
+    for (const auto& a : io::provenance_attributes()) attrs.push_back(a);
+    fields.open(dir, sim, attrs, 0.0, false);
+  }
   auto bar = progress_bar(o.common.json, o.t_end);
-  const auto samples = dem::run_stress_control(sim, o.sigma, o.t_end, o.sample_every, [&](double f) { bar->update(f * o.t_end); });
+  const auto samples = dem::run_stress_control(sim, o.sigma, o.t_end, o.sample_every,
+                                               [&](double f) { bar->update(f * o.t_end); },
+                                               [&](const dem::Simulation& s) { fields.maybe_write(s, s.time()); });
   bar->finish();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   double mean = 0.0;
@@ -792,6 +888,11 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--stop-after", o->stop_after_strain, "Stop with a checkpoint at this strain (exit 130)")
         ->check(Finite);
     sub->add_flag("--resume", o->resume, "Continue from DIR/checkpoint.h5 (bit-for-bit)");
+    sub->add_option("--fields-every", o->fields_every, "Write y-profiles to DIR/fields.h5 every this much strain")
+        ->check(Finite)->capture_default_str();
+    sub->add_option("--field-bins", o->field_bins, "Bins across y for the profiles")->capture_default_str();
+    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
+        ->capture_default_str();
     registry.push_back({sub, [o] { return run_shear(*o); }});
   }
   {
@@ -818,6 +919,11 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--layer", o->layer, "Boundary-layer thickness in largest diameters")->check(Finite)->capture_default_str();
     sub->add_option("--wall-mass", o->wall_mass, "Top-wall mass (0: its particles' mass)")->check(Finite)->capture_default_str();
     sub->add_option("--sample-every", o->sample_every, "Steps between time-series rows")->capture_default_str();
+    sub->add_option("--fields-every", o->fields_every, "Write y-profiles to DIR/fields.h5 every this much time")
+        ->check(Finite)->capture_default_str();
+    sub->add_option("--field-bins", o->field_bins, "Bins across the gap for the profiles")->capture_default_str();
+    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
+        ->capture_default_str();
     registry.push_back({sub, [o] { return run_stress(*o); }});
   }
   {

@@ -6,7 +6,8 @@ target_sources(rheochaos PRIVATE
   collision.cpp
   packing.cpp
   shear.cpp
-  lammps.cpp)
+  lammps.cpp
+  fields.cpp)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(rheochaos PRIVATE OpenMP::OpenMP_CXX)
 endif()

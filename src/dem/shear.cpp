@@ -77,6 +77,7 @@ ShearResult run_shear(Simulation& sim, const ShearSettings& s, const ShearHooks&
       if (hooks.on_sample) hooks.on_sample(sim, m);
     }
     st.step = k;
+    if (hooks.on_step) hooks.on_step(sim);
     if (hooks.on_progress && k % report == 0) hooks.on_progress(static_cast<double>(k) / static_cast<double>(total));
     if (hooks.on_checkpoint && hooks.checkpoint_every > 0 && k % hooks.checkpoint_every == 0 && k < total) {
       hooks.on_checkpoint(sim, st);
@@ -162,7 +163,8 @@ double wall_gap(const Particles& p) {
 }
 
 std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, double t_end, std::uint64_t sample_every,
-                                             const ProgressObserver& on_progress) {
+                                             const ProgressObserver& on_progress,
+                                             const std::function<void(const Simulation&)>& on_step) {
   model::require_finite("sigma", sigma);
   model::require_positive("t_end", t_end);
   if (sample_every == 0) throw std::invalid_argument("sample interval must be >= 1 step");
@@ -176,8 +178,10 @@ std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, doub
   std::vector<StressSample> out;
   out.push_back({sim.time(), sim.wall().velocity / h, sim.wall().velocity, sim.wall().displacement});
   const std::uint64_t report = std::max<std::uint64_t>(1, total / 200);
+  if (on_step) on_step(sim);
   for (std::uint64_t k = 1; k <= total; ++k) {
     sim.step();
+    if (on_step) on_step(sim);
     if (k % sample_every == 0) {
       out.push_back({sim.time(), sim.wall().velocity / h, sim.wall().velocity, sim.wall().displacement});
     }

@@ -165,3 +165,36 @@ TEST(DemNeighbors, ListForcesMatchIndependentAllPairsForces) {
 }
 
 }  // namespace rheochaos::dem
+
+#include "rheochaos/dem/fields.hpp"
+
+namespace rheochaos::dem {
+
+TEST(DemFields, CoarseGrainedFieldsAverageToTheGlobalStress) {
+  auto pk = small_packing(800, 0.8, 9);
+  SimulationSettings s;
+  s.threads = 1;
+  Simulation sim(pk.particles, pk.box, s);
+  sim.set_shear_rate(0.05, true);
+  sim.run(400);
+  const auto m = sim.measure();
+  const auto prof = gradient_profiles(sim, 8);
+  double sig = 0.0, pres = 0.0;
+  for (std::size_t b = 0; b < prof.y.size(); ++b) {
+    sig += prof.sigma_xy[b] / 8.0;
+    pres += prof.pressure[b] / 8.0;
+  }
+  EXPECT_NEAR(sig, m.sigma_xy, 1e-12 * (1.0 + std::fabs(m.sigma_xy)));
+  EXPECT_NEAR(pres, m.pressure, 1e-12);
+  // the mean velocity profile follows the imposed rate
+  double slope = 0.0;
+  for (double g : prof.gamma_dot) slope += g / 8.0;
+  EXPECT_NEAR(slope, 0.05, 0.02);
+  const auto map = stress_map(sim, 6, 5);
+  double msig = 0.0;
+  for (double v : map.sigma_xy) msig += v / 30.0;
+  EXPECT_NEAR(msig, m.sigma_xy, 1e-12 * (1.0 + std::fabs(m.sigma_xy)));
+  EXPECT_THROW((void)gradient_profiles(sim, 1), std::invalid_argument);
+}
+
+}  // namespace rheochaos::dem

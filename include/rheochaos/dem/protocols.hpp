@@ -79,6 +79,7 @@ struct ShearSamples {
   std::uint64_t step = 0;  // steps of this run done (0: not started)
 };
 struct ShearHooks {
+  std::function<void(const Simulation&)> on_step;  // after every step (keep it cheap)
   SampleObserver on_sample;
   ProgressObserver on_progress;
   std::uint64_t checkpoint_every = 0;  // steps; 0: never
@@ -114,7 +115,8 @@ struct StressSample {
 // distance between the layers' inner faces. Samples every `sample_every` steps.
 [[nodiscard]] std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, double t_end,
                                                            std::uint64_t sample_every,
-                                                           const ProgressObserver& on_progress = {});
+                                                           const ProgressObserver& on_progress = {},
+                                                           const std::function<void(const Simulation&)>& on_step = {});
 [[nodiscard]] double wall_gap(const Particles& p);
 
 }  // namespace rheochaos::dem

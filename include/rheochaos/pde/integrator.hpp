@@ -104,7 +104,13 @@ struct RunSettings {
   model::ModelParameters model;  // a(φ) law, b, c, Γ, negative_stress, relaxation_rate
   model::BoundaryCondition bc = model::BoundaryCondition::stress_both_walls;
   double sigma0 = 0.17;      // imposed stress (walls, top, plate); rate: initial-stress hint
-  double rate = std::numeric_limits<double>::quiet_NaN();  // imposed mean γ̇ (rate only), > 0
+  // Imposed mean γ̇ (rate only), > 0. Rate control needs no extra unknown: with periodic y,
+  // Σ_j ω_j ∂ₜγ̇_j = Σ_j ω_j (∂ᵧ²σ)_j = 0 exactly, so the mean strain rate of the initial state
+  // is an invariant of the semi-discrete system and the mean stress follows from the local
+  // equations (the "Lagrange multiplier" is eliminated). BDF keeps this nonlinear invariant to
+  // the integration tolerance. `rate` fixes the stationary initial state (σ solving γ̇(σ) = rate,
+  // the root nearest sigma0); with a profile initial condition the profile's mean rate is kept.
+  double rate = std::numeric_limits<double>::quiet_NaN();
   double plate_mass = 1.0;   // M per unit area (plate only), > 0
   double length = 10.0;      // L > 0
   int points = 200;          // grid nodes (bounded: n = points − 1 intervals; periodic: n = points)

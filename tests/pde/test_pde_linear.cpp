@@ -170,3 +170,51 @@ const LinearCase cases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Modes, LinearRegime, ::testing::ValuesIn(cases),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
+
+TEST(LinearRegimePlate, LowestPlateModeGrowsAtThePredictedRate) {
+  // Plate of mass M: the lowest mode is cos(ky) with cot(kL) = M k
+  // (analysis::lowest_wavenumber); spectral collocation resolves it, so the continuum Ω(k)
+  // applies. Unstable flow, φ = 0.7975, σ₀ = 0.17.
+  for (double M : {0.2, 2.0}) {
+    auto run = base_run(0.7975, 0.17);
+    run.bc = model::BoundaryCondition::massive_plate;
+    run.plate_mass = M;
+    run.scheme = pde::Scheme::spectral;
+    run.points = 41;
+    run.model.relaxation_rate = model::RelaxationRate::literal;
+    run.solver.rtol = 1e-12;
+    run.solver.atol = 1e-16;
+    const model::FlowCurve fc = run.model.flow_curve(run.phi);
+    const double k = analysis::lowest_wavenumber(run.bc, run.length, M);
+    const auto rates = analysis::flow_growth_rates(fc, run.model.Gamma, run.sigma0, k);
+    const Complex omega = rates.hydrodynamic.real() >= rates.relaxational.real() ? rates.hydrodynamic : rates.relaxational;
+    ASSERT_EQ(omega.imag(), 0.0) << "expected a real unstable root here";
+    ASSERT_GT(omega.real(), 0.0);
+    const double r = fc.strain_rate(run.sigma0) / run.model.Gamma;
+    const double ratio = r * fc.b / (omega.real() + r);
+    const auto grid = pde::make_discretisation(run.scheme, run.bc, run.length, run.points - 1, M);
+    run.initial.state = pde::InitialState::profile;
+    const double eps = 1e-8;
+    for (double y : grid->nodes()) {
+      run.initial.sigma.push_back(run.sigma0 + eps * std::cos(k * y));
+      run.initial.w.push_back(fc.b * run.sigma0 + ratio * eps * std::cos(k * y));
+    }
+    run.t_end = 3.0 / omega.real();
+    run.output_interval = run.t_end / 30;
+    pde_test::Recorder rec;
+    (void)pde::integrate(run, {&rec});
+    auto amplitude = [&](const std::vector<double>& sigma) {
+      double num = 0, den = 0;
+      for (int j = 0; j < grid->node_count(); ++j) {
+        if (grid->kind(j) != pde::NodeKind::unknown) continue;
+        const double c = std::cos(k * grid->nodes()[j]);
+        num += c * (sigma[j] - run.sigma0);
+        den += c * c;
+      }
+      return num / den;
+    };
+    const double measured = std::log(amplitude(rec.sigma.back()) / amplitude(rec.sigma.front())) / run.t_end;
+    std::printf("plate M=%g: k=%.6f predicted Omega = %.10g, measured %.10g\n", M, k, omega.real(), measured);
+    EXPECT_NEAR(measured, omega.real(), 0.01 * omega.real()) << "M = " << M;
+  }
+}

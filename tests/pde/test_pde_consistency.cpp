@@ -72,11 +72,22 @@ TEST(Stationary, HomogeneousStatesStayStationary) {
 }
 
 TEST(Agreement, CvodeAndIdaAgree) {
-  for (auto bc : all_bcs) {
+  struct Combo {
+    BoundaryCondition bc;
+    pde::Scheme scheme;
+  };
+  std::vector<Combo> combos;
+  for (auto bc : all_bcs) combos.push_back({bc, pde::Scheme::fd2});
+  combos.push_back({BoundaryCondition::stress_both_walls, pde::Scheme::fd4});
+  combos.push_back({BoundaryCondition::massive_plate, pde::Scheme::fd4});
+  combos.push_back({BoundaryCondition::stress_top, pde::Scheme::spectral});
+  combos.push_back({BoundaryCondition::periodic_rate, pde::Scheme::spectral});
+  for (auto [bc, scheme] : combos) {
     auto run = base_run(0.7975, 0.17);
     run.bc = bc;
+    run.scheme = scheme;
     run.rate = 0.05;
-    run.points = 51;
+    run.points = scheme == pde::Scheme::spectral ? 33 : 51;
     run.t_end = 5;
     run.output_interval = 0.5;
     run.solver.rtol = 1e-9;
@@ -90,8 +101,8 @@ TEST(Agreement, CvodeAndIdaAgree) {
     double change = max_abs_diff(cv.sigma.back(), cv.sigma.front());
     ASSERT_GT(change, 1e-4) << "the test run must actually evolve";
     for (std::size_t i = 0; i < cv.t.size(); ++i) {
-      EXPECT_LT(max_abs_diff(cv.sigma[i], ida.sigma[i]), 1e-6) << model::to_string(bc) << " t=" << cv.t[i];
-      EXPECT_LT(max_abs_diff(cv.gdot[i], ida.gdot[i]), 1e-6) << model::to_string(bc) << " t=" << cv.t[i];
+      EXPECT_LT(max_abs_diff(cv.sigma[i], ida.sigma[i]), 1e-6) << model::to_string(bc) << " " << pde::to_string(scheme) << " t=" << cv.t[i];
+      EXPECT_LT(max_abs_diff(cv.gdot[i], ida.gdot[i]), 1e-6) << model::to_string(bc) << " " << pde::to_string(scheme) << " t=" << cv.t[i];
     }
   }
 }

@@ -631,36 +631,85 @@ struct StressOptions {
   double fields_every = 0.0;
   int field_bins = 16;
   int map_cells = 0;
+  double checkpoint_time = 0.0;
+  double stop_after_time = 0.0;
+  bool resume = false;
 };
 
+io::Metadata stress_parameters(const StressOptions& o) {
+  io::Metadata m;
+  m.emplace_back("particles", std::to_string(o.system.particles));
+  m.emplace_back("phi", format_value(o.system.phi));
+  m.emplace_back("seed", std::to_string(o.system.seed));
+  m.emplace_back("dt", format_value(o.system.dt));
+  m.emplace_back("skin", format_value(o.system.skin));
+  m.emplace_back("k", format_value(o.contact.k));
+  m.emplace_back("eta", format_value(o.contact.eta));
+  m.emplace_back("mu", format_value(o.contact.mu));
+  m.emplace_back("clip", o.contact.clip ? "1" : "0");
+  m.emplace_back("sigma", format_value(o.sigma));
+  m.emplace_back("layer", format_value(o.layer));
+  m.emplace_back("wall_mass", format_value(o.wall_mass));
+  m.emplace_back("sample_every", std::to_string(o.sample_every));
+  m.emplace_back("fields_every", format_value(o.fields_every));
+  m.emplace_back("field_bins", std::to_string(o.field_bins));
+  m.emplace_back("input", o.system.input);
+  return m;
+}
+
 int run_stress(const StressOptions& o) {
+  // 1. validate everything before anything is written
   model::require_positive("--t-end", o.t_end);
   model::require_finite("--sigma", o.sigma);
   if (o.sample_every == 0) throw std::invalid_argument("--sample-every must be >= 1");
   model::require_non_negative("--fields-every", o.fields_every);
-  if (o.fields_every > 0.0 && o.common.output_dir.empty()) throw std::invalid_argument("--fields-every needs --output DIR");
+  model::require_non_negative("--checkpoint-time", o.checkpoint_time);
+  if ((o.fields_every > 0.0 || o.resume || o.checkpoint_time > 0.0 || o.stop_after_time > 0.0) &&
+      o.common.output_dir.empty()) {
+    throw std::invalid_argument("--fields-every, --checkpoint-time, --stop-after and --resume need --output DIR");
+  }
   if (o.fields_every > 0.0 && o.field_bins < 2) throw std::invalid_argument("--field-bins must be >= 2");
+  if (o.map_cells < 0) throw std::invalid_argument("--map-cells must be >= 0");
   const auto settings = simulation_settings(o.system, o.contact);
+  const auto params = stress_parameters(o);
+  std::optional<io::Checkpoint> checkpoint;
+  if (o.resume) {
+    const std::filesystem::path cdir = o.common.output_dir;
+    checkpoint = io::load_checkpoint(cdir / "checkpoint.h5");
+    io::require_same_parameters(*checkpoint, params, cdir / "checkpoint.h5");
+  }
   const dem::Packing periodic = build_packing(o.system);
   const dem::Packing walls = dem::make_wall_geometry(periodic, dem::WallSetup{o.layer});
   dem::Simulation sim(walls.particles, walls.box, settings);
   warn_time_step(walls.particles, settings);
-  dem::WallDrive w;
-  w.enabled = true;
-  w.sigma = o.sigma;
-  w.mass = o.wall_mass;
-  sim.set_wall_drive(w);
+  if (checkpoint) {
+    dem::Snapshot snap;
+    dem::ShearSamples unused;
+    from_checkpoint(*checkpoint, snap, unused);
+    sim.restore(snap);
+  } else {
+    dem::WallDrive w;
+    w.enabled = true;
+    w.sigma = o.sigma;
+    w.mass = o.wall_mass;
+    sim.set_wall_drive(w);
+  }
   std::filesystem::path dir;
   std::optional<io::TimeSeriesWriter> series;
+  std::vector<io::TimeSeriesRow> kept;  // rows of the interrupted run (resume)
   const double h = dem::wall_gap(sim.particles());
   if (!o.common.output_dir.empty()) {
     dir = prepare_output_dir(o.common.output_dir);
-    auto meta = run_metadata("stress", o.system, o.contact);
-    meta.emplace_back("sigma", format_value(o.sigma));
-    meta.emplace_back("gap_H", format_value(h));
-    meta.emplace_back("lx", format_value(sim.box().lx));
-    meta.emplace_back("source", "dem: mean_gdot = V_wall/H, wall_velocity = V_wall, sigma_* = applied sigma");
-    series.emplace(dir / "time_series.csv", meta);
+    if (checkpoint) {
+      series.emplace(io::TimeSeriesWriter::resume(dir / "time_series.csv", sim.time(), &kept));
+    } else {
+      auto meta = run_metadata("stress", o.system, o.contact);
+      meta.emplace_back("sigma", format_value(o.sigma));
+      meta.emplace_back("gap_H", format_value(h));
+      meta.emplace_back("lx", format_value(sim.box().lx));
+      meta.emplace_back("source", "dem: mean_gdot = V_wall/H, wall_velocity = V_wall, sigma_* = applied sigma");
+      series.emplace(dir / "time_series.csv", meta);
+    }
   }
   FieldOutput fields;
   fields.every = o.fields_every;
@@ -672,22 +721,49 @@ int run_stress(const StressOptions& o) {
     attrs.push_back({"sigma", o.sigma});
     attrs.push_back({"fields", std::string("sigma = sigma_xy(y), w = Coulomb-limit fraction(y), gdot = dv_x/dy")});
     for (const auto& a : io::provenance_attributes()) attrs.push_back(a);
-    fields.open(dir, sim, attrs, 0.0, false);
+    fields.open(dir, sim, attrs, sim.time(), checkpoint.has_value());
   }
-  auto bar = progress_bar(o.common.json, o.t_end);
-  const auto samples = dem::run_stress_control(sim, o.sigma, o.t_end, o.sample_every,
-                                               [&](double f) { bar->update(f * o.t_end); },
-                                               [&](const dem::Simulation& s) { fields.maybe_write(s, s.time()); });
-  bar->finish();
+
+  // 2. run; rows are written as they come so that a long run's table is usable while it grows
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto write_row = [&](const dem::StressSample& s) {
+    if (series) {
+      series->write(io::TimeSeriesRow{s.time, s.gamma_dot, s.wall_velocity, o.sigma, o.sigma, nan, nan,
+                                      std::round(s.time / settings.dt), nan, nan});
+    }
+  };
+  auto bar = progress_bar(o.common.json, o.t_end);
+  dem::StressHooks hooks;
+  hooks.on_progress = [&](double f) { bar->update(f * o.t_end); };
+  hooks.on_step = [&](const dem::Simulation& s) { fields.maybe_write(s, s.time()); };
+  hooks.on_sample = write_row;
+  bool stopped = false;
+  if (o.checkpoint_time > 0.0 || o.stop_after_time > 0.0) {
+    const double every = o.checkpoint_time > 0.0 ? o.checkpoint_time : o.stop_after_time;
+    hooks.checkpoint_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(every / settings.dt)));
+    const auto stop_step = static_cast<std::uint64_t>(std::llround(o.stop_after_time / settings.dt));
+    hooks.on_checkpoint = [&](const dem::Simulation& s) {
+      io::save_checkpoint(dir / "checkpoint.h5", to_checkpoint(s.snapshot(), dem::ShearSamples{}, params));
+      if (o.stop_after_time > 0.0 && s.steps() >= stop_step) throw std::runtime_error("stop requested");
+    };
+  }
+  std::vector<dem::StressSample> samples;
+  try {
+    samples = dem::run_stress_control(sim, o.sigma, o.t_end, o.sample_every, hooks, checkpoint.has_value());
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()) != "stop requested") throw;
+    stopped = true;
+  }
+  bar->finish();
   double mean = 0.0;
   std::size_t counted = 0;
-  for (const auto& s : samples) {
-    if (series) {
-      io::TimeSeriesRow row{s.time, s.gamma_dot, s.wall_velocity, o.sigma, o.sigma, nan, nan,
-                            std::round(s.time / settings.dt), nan, nan};
-      series->write(row);
+  for (const auto& r : kept) {
+    if (r.t >= 0.5 * o.t_end) {
+      mean += r.mean_gdot;
+      ++counted;
     }
+  }
+  for (const auto& s : samples) {
     if (s.time >= 0.5 * o.t_end) {
       mean += s.gamma_dot;
       ++counted;
@@ -701,18 +777,23 @@ int run_stress(const StressOptions& o) {
   j["lx"] = sim.box().lx;
   j["t_end"] = sim.time();
   j["mean_gamma_dot_second_half"] = number_or_null(mean);
-  j["final_gamma_dot"] = samples.back().gamma_dot;
-  j["final_wall_velocity"] = samples.back().wall_velocity;
-  j["wall_displacement"] = samples.back().wall_displacement;
-  j["samples"] = samples.size();
+  j["final_gamma_dot"] = sim.wall().velocity / h;
+  j["final_wall_velocity"] = sim.wall().velocity;
+  j["wall_displacement"] = sim.wall().displacement;
+  j["samples"] = kept.size() + samples.size();
+  j["state_hash"] = state_hash(sim.particles());
+  j["stopped"] = stopped;
+  j["resumed"] = checkpoint.has_value();
   if (!dir.empty()) std::ofstream(dir / "summary.json") << j.dump(2) << '\n';
   if (o.common.json) {
     print_json(j);
+  } else if (stopped) {
+    std::printf("stopped at t = %.6g; checkpoint in %s (continue with --resume)\n", sim.time(), dir.c_str());
   } else {
     std::printf("sigma = %g: <gamma_dot>(t > t_end/2) = %.6g, final wall velocity %.6g (H = %.4g)\n", o.sigma, mean,
-                samples.back().wall_velocity, h);
+                sim.wall().velocity, h);
   }
-  return 0;
+  return stopped ? 130 : 0;
 }
 
 // ---- dem export-lammps -----------------------------------------------------------------------
@@ -921,6 +1002,10 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--sample-every", o->sample_every, "Steps between time-series rows")->capture_default_str();
     sub->add_option("--fields-every", o->fields_every, "Write y-profiles to DIR/fields.h5 every this much time")
         ->check(Finite)->capture_default_str();
+    sub->add_option("--checkpoint-time", o->checkpoint_time, "Write DIR/checkpoint.h5 every this much time")
+        ->check(Finite)->capture_default_str();
+    sub->add_option("--stop-after", o->stop_after_time, "Stop with a checkpoint at this time (exit 130)")->check(Finite);
+    sub->add_flag("--resume", o->resume, "Continue from DIR/checkpoint.h5 (bit-for-bit)");
     sub->add_option("--field-bins", o->field_bins, "Bins across the gap for the profiles")->capture_default_str();
     sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
         ->capture_default_str();

@@ -163,29 +163,38 @@ double wall_gap(const Particles& p) {
 }
 
 std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, double t_end, std::uint64_t sample_every,
-                                             const ProgressObserver& on_progress,
-                                             const std::function<void(const Simulation&)>& on_step) {
+                                             const StressHooks& hooks, bool resume) {
   model::require_finite("sigma", sigma);
   model::require_positive("t_end", t_end);
   if (sample_every == 0) throw std::invalid_argument("sample interval must be >= 1 step");
   if (sim.box().periodic_y) throw std::invalid_argument("stress control needs the walls geometry");
-  WallDrive w = sim.wall();
-  w.enabled = true;
-  w.sigma = sigma;
-  sim.set_wall_drive(w);
+  if (!resume) {
+    WallDrive w = sim.wall();
+    w.enabled = true;
+    w.sigma = sigma;
+    sim.set_wall_drive(w);
+  } else if (!sim.wall().enabled || sim.wall().sigma != sigma) {
+    throw std::invalid_argument("resumed stress-control run at sigma " + model::format_value(sigma) +
+                                " but the restored state has another drive");
+  }
   const double h = wall_gap(sim.particles());
   const auto total = static_cast<std::uint64_t>(std::ceil(t_end / sim.settings().dt));
   std::vector<StressSample> out;
-  out.push_back({sim.time(), sim.wall().velocity / h, sim.wall().velocity, sim.wall().displacement});
+  const auto sample = [&] {
+    out.push_back({sim.time(), sim.wall().velocity / h, sim.wall().velocity, sim.wall().displacement});
+    if (hooks.on_sample) hooks.on_sample(out.back());
+  };
+  if (!resume) sample();
+  if (hooks.on_step) hooks.on_step(sim);
   const std::uint64_t report = std::max<std::uint64_t>(1, total / 200);
-  if (on_step) on_step(sim);
-  for (std::uint64_t k = 1; k <= total; ++k) {
+  for (std::uint64_t k = sim.steps() + 1; k <= total; ++k) {
     sim.step();
-    if (on_step) on_step(sim);
-    if (k % sample_every == 0) {
-      out.push_back({sim.time(), sim.wall().velocity / h, sim.wall().velocity, sim.wall().displacement});
+    if (hooks.on_step) hooks.on_step(sim);
+    if (k % sample_every == 0) sample();
+    if (hooks.on_progress && k % report == 0) hooks.on_progress(static_cast<double>(k) / static_cast<double>(total));
+    if (hooks.on_checkpoint && hooks.checkpoint_every > 0 && k % hooks.checkpoint_every == 0 && k < total) {
+      hooks.on_checkpoint(sim);
     }
-    if (on_progress && k % report == 0) on_progress(static_cast<double>(k) / static_cast<double>(total));
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "run_process.hpp"
@@ -116,6 +117,28 @@ TEST(DemCli, StressControlWritesTheSharedTimeSeries) {
   EXPECT_GT(j["wall_displacement"].get<double>(), 0.0);  // pushed along +x
   const auto text = rheochaos::testing::slurp(dir / "s" / "time_series.csv");
   EXPECT_NE(text.find("t,mean_gdot,wall_velocity"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DemCli, ResumedStressRunIsBitForBitTheUninterruptedOne) {
+  const auto dir = temp_dir("dem-stress-resume");
+  const std::string common = "dem stress --particles 300 --sigma 0.02 --t-end 20 --seed 2 --threads 1 --fields-every 5";
+  const auto full = run_json(common + " --output " + (dir / "a").string());
+  const auto stopped = run_json(common + " --output " + (dir / "b").string() + " --stop-after 8", 130);
+  ASSERT_TRUE(stopped.value("stopped", false));
+  const auto resumed = run_json(common + " --output " + (dir / "b").string() + " --resume");
+  EXPECT_EQ(full["state_hash"], resumed["state_hash"]);
+  EXPECT_EQ(full["mean_gamma_dot_second_half"].get<double>(), resumed["mean_gamma_dot_second_half"].get<double>());
+  EXPECT_EQ(full["samples"], resumed["samples"]);
+  const auto rows = [](const std::filesystem::path& p) {
+    std::string out, line;
+    std::istringstream in(rheochaos::testing::slurp(p));
+    while (std::getline(in, line)) {
+      if (!line.empty() && line[0] != '#') out += line + "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(rows(dir / "a" / "time_series.csv"), rows(dir / "b" / "time_series.csv"));
   std::filesystem::remove_all(dir);
 }
 

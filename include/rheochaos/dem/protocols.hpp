@@ -109,14 +109,22 @@ struct WallSetup {
 // y > ly − layer the rigid top wall; y is no longer periodic. Velocities zeroed.
 [[nodiscard]] Packing make_wall_geometry(const Packing& periodic, const WallSetup& s);
 struct StressSample {
-  double time, gamma_dot, wall_velocity, wall_displacement;
+  double time = 0.0, gamma_dot = 0.0, wall_velocity = 0.0, wall_displacement = 0.0;
+};
+struct StressHooks {
+  std::function<void(const StressSample&)> on_sample;  // each sample as it is taken
+  ProgressObserver on_progress;
+  std::function<void(const Simulation&)> on_step;  // after every step (and once at the start)
+  std::uint64_t checkpoint_every = 0;               // steps; 0: never
+  std::function<void(const Simulation&)> on_checkpoint;
 };
 // Integrates to t_end with shear force σ·lx on the top wall; γ̇(t) = V_wall/H with H the
-// distance between the layers' inner faces. Samples every `sample_every` steps.
+// distance between the layers' inner faces. Samples every `sample_every` steps (step counter of
+// the simulation, so a resumed run samples at the same steps). resume: the simulation was
+// restored from a snapshot of this run (the wall drive is then already set).
 [[nodiscard]] std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, double t_end,
-                                                           std::uint64_t sample_every,
-                                                           const ProgressObserver& on_progress = {},
-                                                           const std::function<void(const Simulation&)>& on_step = {});
+                                                           std::uint64_t sample_every, const StressHooks& hooks = {},
+                                                           bool resume = false);
 [[nodiscard]] double wall_gap(const Particles& p);
 
 }  // namespace rheochaos::dem

@@ -3,6 +3,7 @@
 // exit code 2 and no files.
 #include <gtest/gtest.h>
 #include <fcntl.h>
+#include <pty.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -348,5 +349,128 @@ TEST(CliIntegrate, InitialProfileFromAFieldFileOrATable) {
     const double expected_w = y <= 5 ? 0.15 + 0.04 * y / 5 : 0.19 - 0.04 * (y - 5) / 5;
     EXPECT_NEAR(third.w[i], expected_w, 1e-12) << "y = " << y;
   }
+  fs::remove_all(dir);
+}
+
+// kill -9 (no chance to checkpoint): the only checkpoint is the one at t = 0 (a long
+// --checkpoint-interval), so resume must drop every row written after it from both files and
+// still end up with the uninterrupted result.
+TEST(CliIntegrate, HardKillThenResumeDropsRowsAfterTheCheckpoint) {
+  const auto dir = temp_dir("sigkill");
+  const std::string slow = " --max-step 2e-3 --checkpoint-interval 3600";
+  ASSERT_EQ(integrate(slow + " --output " + quoted(dir / "whole")).exit_code, 0);
+  const auto out = dir / "killed";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const int fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    const std::string command = "exec " + cli + " " + base + slow + " --output " + quoted(out);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (count_rows(out / "time_series.csv") < 5 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  EXPECT_EQ(io::load_checkpoint(out / "checkpoint.h5").t, 0.0);
+  const auto rows_before = count_rows(out / "time_series.csv");
+  EXPECT_GE(rows_before, 5);
+  EXPECT_GE(io::read_field_file(out / "fields.h5").rows(), 4u);  // readable after kill -9
+  const auto resumed = run_shell(cli + " " + base + slow + " --output " + quoted(out) + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  expect_same_run(dir / "whole", out);
+  fs::remove_all(dir);
+}
+
+// Every boundary condition, scheme and integrator through the CLI: the files are consistent
+// with the grid and the summary.
+TEST(CliIntegrate, EveryBoundaryConditionSchemeAndIntegratorRuns) {
+  const auto dir = temp_dir("variants");
+  const std::vector<std::pair<std::string, std::size_t>> variants{
+      {"--bc walls --scheme fd2", 48},          {"--bc top --scheme fd4", 48},
+      {"--bc plate --plate-mass 2", 48},        {"--bc rate --rate 0.05 --scheme fd2", 48},
+      {"--bc walls --scheme spectral --points 25", 25},
+      {"--bc plate --scheme spectral --points 25 --integrator ida", 25},
+      {"--bc rate --rate 0.05 --scheme spectral --points 32 --integrator ida", 32},
+      {"--phi 0.81 --sigma 0.3 --initial jammed --relaxation literal", 48},
+  };
+  int k = 0;
+  for (const auto& [args, nodes] : variants) {
+    const auto out = dir / std::to_string(k++);
+    const auto result = integrate("--t-end 4 " + args + " --output " + quoted(out) + " --json");
+    ASSERT_EQ(result.exit_code, 0) << args << ": " << result.err;
+    const auto j = json::parse(result.out);
+    EXPECT_EQ(j.at("t_end").get<double>(), 4.0) << args;
+    const auto rows = io::read_time_series(out / "time_series.csv");
+    EXPECT_EQ(rows.size(), 5u) << args;
+    const auto fields = io::read_field_file(out / "fields.h5");
+    EXPECT_EQ(fields.points(), nodes) << args;
+    EXPECT_EQ(fields.rows(), 5u) << args;
+    for (const auto& r : rows) EXPECT_TRUE(std::isfinite(r.mean_gdot)) << args;
+  }
+  fs::remove_all(dir);
+}
+
+// The plotting script turns run directories into a PNG (skipped without matplotlib).
+TEST(CliIntegrate, StrainRateSeriesScriptDrawsThePng) {
+  const auto dir = temp_dir("plot");
+  if (run_shell("/usr/bin/python3 -c 'import matplotlib, numpy'").exit_code != 0) {
+    GTEST_SKIP() << "matplotlib not available";
+  }
+  ASSERT_EQ(integrate("--t-end 5 --output " + quoted(dir / "a")).exit_code, 0);
+  ASSERT_EQ(integrate("--t-end 5 --sigma 0.35 --output " + quoted(dir / "b")).exit_code, 0);
+  const std::string script = std::string(RHEOCHAOS_SOURCE_DIR) + "/python/rheochaos_plot/strain_rate_series.py";
+  const auto result = run_shell("/usr/bin/python3 " + quoted(fs::path(script)) + " " + quoted(dir / "a") + " " +
+                                quoted(dir / "b") + " -o " + quoted(dir / "fig.png"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  ASSERT_TRUE(fs::exists(dir / "fig.png"));
+  EXPECT_GT(fs::file_size(dir / "fig.png"), 10000u);
+  const auto png = slurp(dir / "fig.png");
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  fs::remove_all(dir);
+}
+
+// On a terminal the progress bar appears on stderr (simulated time, rate, ETA); --progress
+// never silences it. The CLI runs under a pseudo-terminal here.
+static std::string run_on_terminal(const std::string& args) {
+  int master = -1;
+  const pid_t child = ::forkpty(&master, nullptr, nullptr, nullptr);
+  if (child < 0) return "forkpty failed";
+  if (child == 0) {
+    const std::string command = "exec " + cli + " " + base + " " + args;
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::string text;
+  char buffer[4096];
+  for (;;) {
+    const ssize_t n = ::read(master, buffer, sizeof buffer);
+    if (n <= 0) break;  // EIO once the child has exited
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ::close(master);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) text += "\n<exit status " + std::to_string(status) + ">";
+  return text;
+}
+
+TEST(CliIntegrate, ProgressBarOnATerminalOnly) {
+  const auto dir = temp_dir("tty");
+  const auto shown = run_on_terminal("--max-step 1e-3 --output " + quoted(dir / "a"));
+  EXPECT_EQ(shown.find("<exit"), std::string::npos) << shown;
+  EXPECT_NE(shown.find('\r'), std::string::npos) << shown;
+  EXPECT_NE(shown.find("100.0%  t = 30 / 30"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("ETA"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("rate "), std::string::npos) << shown;
+  const auto quiet = run_on_terminal("--progress never --output " + quoted(dir / "b"));
+  EXPECT_EQ(quiet.find("ETA"), std::string::npos) << quiet;
+  EXPECT_NE(quiet.find("results written to"), std::string::npos) << quiet;
   fs::remove_all(dir);
 }

@@ -634,7 +634,70 @@ struct StressOptions {
   double checkpoint_time = 0.0;
   double stop_after_time = 0.0;
   bool resume = false;
+  double feedback_time = 0.0;  // > 0: Lees-Edwards cell with rate feedback instead of walls
+  double initial_rate = 1e-3;
 };
+
+int run_stress_feedback_mode(const StressOptions& o) {
+  if (o.resume || o.checkpoint_time > 0.0 || o.stop_after_time > 0.0 || o.fields_every > 0.0) {
+    throw std::invalid_argument("--feedback-time runs have no checkpoints or fields (walls runs do)");
+  }
+  model::require_finite("--initial-rate", o.initial_rate);
+  const auto settings = simulation_settings(o.system, o.contact);
+  const dem::Packing pk = build_packing(o.system);
+  dem::Simulation sim(pk.particles, pk.box, settings);
+  warn_time_step(pk.particles, settings);
+  sim.set_shear_rate(o.initial_rate, true);
+  std::filesystem::path dir;
+  std::optional<io::TimeSeriesWriter> series;
+  if (!o.common.output_dir.empty()) {
+    dir = prepare_output_dir(o.common.output_dir);
+    auto meta = run_metadata("stress (Lees-Edwards feedback)", o.system, o.contact);
+    meta.emplace_back("sigma", format_value(o.sigma));
+    meta.emplace_back("feedback_time", format_value(o.feedback_time));
+    meta.emplace_back("source", "dem feedback: mean_gdot = rate, wall_velocity = rate*ly, sigma_min = sigma_max = measured sigma_xy");
+    series.emplace(dir / "time_series.csv", meta);
+  }
+  auto bar = progress_bar(o.common.json, o.t_end);
+  std::vector<double> measured;
+  const auto samples = dem::run_stress_feedback(sim, o.sigma, o.t_end, o.feedback_time, o.sample_every, &measured,
+                                                [&](double f) { bar->update(f * o.t_end); });
+  bar->finish();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double mean = 0.0, mean_sigma = 0.0;
+  std::size_t counted = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const auto& s = samples[k];
+    if (series) {
+      series->write(io::TimeSeriesRow{s.time, s.gamma_dot, s.wall_velocity, measured[k], measured[k], nan, nan,
+                                      std::round(s.time / settings.dt), nan, nan});
+    }
+    if (s.time >= 0.5 * o.t_end) {
+      mean += s.gamma_dot;
+      mean_sigma += measured[k];
+      ++counted;
+    }
+  }
+  nlohmann::json j;
+  j["mode"] = "lees-edwards-feedback";
+  j["sigma"] = o.sigma;
+  j["feedback_time"] = o.feedback_time;
+  j["particles"] = sim.particles().size();
+  j["t_end"] = sim.time();
+  j["mean_gamma_dot_second_half"] = number_or_null(counted ? mean / static_cast<double>(counted) : nan);
+  j["mean_sigma_xy_second_half"] = number_or_null(counted ? mean_sigma / static_cast<double>(counted) : nan);
+  j["final_gamma_dot"] = samples.empty() ? nan : samples.back().gamma_dot;
+  j["samples"] = samples.size();
+  if (!dir.empty()) std::ofstream(dir / "summary.json") << j.dump(2) << '\n';
+  if (o.common.json) {
+    print_json(j);
+  } else {
+    std::printf("sigma = %g (feedback): <gamma_dot> = %.6g, <sigma_xy> = %.6g over t > t_end/2\n", o.sigma,
+                j["mean_gamma_dot_second_half"].is_null() ? nan : j["mean_gamma_dot_second_half"].get<double>(),
+                j["mean_sigma_xy_second_half"].is_null() ? nan : j["mean_sigma_xy_second_half"].get<double>());
+  }
+  return 0;
+}
 
 io::Metadata stress_parameters(const StressOptions& o) {
   io::Metadata m;
@@ -662,6 +725,8 @@ int run_stress(const StressOptions& o) {
   model::require_positive("--t-end", o.t_end);
   model::require_finite("--sigma", o.sigma);
   if (o.sample_every == 0) throw std::invalid_argument("--sample-every must be >= 1");
+  model::require_non_negative("--feedback-time", o.feedback_time);
+  if (o.feedback_time > 0.0) return run_stress_feedback_mode(o);
   model::require_non_negative("--fields-every", o.fields_every);
   model::require_non_negative("--checkpoint-time", o.checkpoint_time);
   if ((o.fields_every > 0.0 || o.resume || o.checkpoint_time > 0.0 || o.stop_after_time > 0.0) &&
@@ -1006,6 +1071,10 @@ void register_dem(CLI::App& app, Registry& registry) {
         ->check(Finite)->capture_default_str();
     sub->add_option("--stop-after", o->stop_after_time, "Stop with a checkpoint at this time (exit 130)")->check(Finite);
     sub->add_flag("--resume", o->resume, "Continue from DIR/checkpoint.h5 (bit-for-bit)");
+    sub->add_option("--feedback-time", o->feedback_time,
+                    "Instead of walls: Lees-Edwards cell, d(rate)/dt = (sigma - sigma_xy)/this (0: walls)")
+        ->check(Finite)->capture_default_str();
+    sub->add_option("--initial-rate", o->initial_rate, "Feedback mode: starting shear rate")->check(Finite)->capture_default_str();
     sub->add_option("--field-bins", o->field_bins, "Bins across the gap for the profiles")->capture_default_str();
     sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
         ->capture_default_str();

@@ -199,4 +199,31 @@ std::vector<StressSample> run_stress_control(Simulation& sim, double sigma, doub
   return out;
 }
 
+std::vector<StressSample> run_stress_feedback(Simulation& sim, double sigma, double t_end, double tau_feedback,
+                                              std::uint64_t sample_every, std::vector<double>* measured,
+                                              const ProgressObserver& on_progress) {
+  model::require_finite("sigma", sigma);
+  model::require_positive("t_end", t_end);
+  model::require_positive("feedback time", tau_feedback);
+  if (sample_every == 0) throw std::invalid_argument("sample interval must be >= 1 step");
+  if (!sim.box().periodic_y) throw std::invalid_argument("feedback stress control needs a Lees-Edwards box");
+  const double dt = sim.settings().dt;
+  const auto total = static_cast<std::uint64_t>(std::ceil(t_end / dt));
+  const double interval = static_cast<double>(sample_every) * dt;
+  std::vector<StressSample> out;
+  const std::uint64_t report = std::max<std::uint64_t>(1, total / 200);
+  for (std::uint64_t k = 1; k <= total; ++k) {
+    sim.step();
+    if (k % sample_every == 0) {
+      const Measurement m = sim.measure();
+      const double rate = sim.box().rate + (sigma - m.sigma_xy) / tau_feedback * interval;
+      sim.set_shear_rate(rate, true, false);
+      out.push_back({sim.time(), rate, rate * sim.box().ly, sim.strain() * sim.box().ly});
+      if (measured) measured->push_back(m.sigma_xy);
+    }
+    if (on_progress && k % report == 0) on_progress(static_cast<double>(k) / static_cast<double>(total));
+  }
+  return out;
+}
+
 }  // namespace rheochaos::dem

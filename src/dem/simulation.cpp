@@ -113,7 +113,7 @@ void Simulation::rebuild_neighbors() {
   affine_since_build_ = 0.0;
 }
 
-void Simulation::set_shear_rate(double rate, bool adjust_velocities) {
+void Simulation::set_shear_rate(double rate, bool adjust_velocities, bool recompute_forces) {
   model::require_finite("shear rate", rate);
   if (!box_.periodic_y && rate != 0.0) throw std::invalid_argument("shear rate needs a Lees-Edwards (periodic y) box");
   if (adjust_velocities) {
@@ -122,7 +122,7 @@ void Simulation::set_shear_rate(double rate, bool adjust_velocities) {
     }
   }
   box_.rate = rate;
-  compute_forces();  // the images' velocity jump enters the dashpots
+  if (recompute_forces) compute_forces();  // the images' velocity jump enters the dashpots
 }
 
 void Simulation::impose_shear_profile() {

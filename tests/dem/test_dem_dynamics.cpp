@@ -217,3 +217,30 @@ TEST(DemBadInput, ClearErrors) {
 }
 
 }  // namespace rheochaos::dem
+
+namespace rheochaos::dem {
+
+TEST(DemDynamics, FeedbackStressControlHoldsTheTargetStress) {
+  const auto pk = packing(400, 0.8, 17);
+  SimulationSettings s;
+  s.threads = 1;
+  Simulation sim(pk.particles, pk.box, s);
+  sim.set_shear_rate(0.005, true);
+  std::vector<double> measured;
+  const double target = 0.02;
+  const auto samples = run_stress_feedback(sim, target, 300.0, 2.0, 20, &measured);
+  ASSERT_EQ(samples.size(), measured.size());
+  double sig = 0.0, rate = 0.0;
+  int n = 0;
+  for (std::size_t k = samples.size() / 2; k < samples.size(); ++k) {
+    sig += measured[k];
+    rate += samples[k].gamma_dot;
+    ++n;
+  }
+  sig /= n;
+  rate /= n;
+  EXPECT_NEAR(sig, target, 0.1 * target);
+  EXPECT_GT(rate, 0.005);  // the stress needs a faster flow than the start
+}
+
+}  // namespace rheochaos::dem

@@ -127,4 +127,15 @@ struct StressHooks {
                                                            bool resume = false);
 [[nodiscard]] double wall_gap(const Particles& p);
 
+// Stress control in a Lees–Edwards cell by feedback on the shear rate (optional protocol):
+// every `sample_every` steps σ_xy is measured and dγ̇/dt = (σ − σ_xy)/tau_feedback (σ per unit
+// rate change per time: a stiffness of the controller, not a physical wall) moves the rate,
+// with the velocity profile following. Returns samples with gamma_dot = γ̇, wall_velocity =
+// γ̇·ly (the images' velocity), wall_displacement = accumulated strain·ly; sigma_xy in
+// `measured` if given.
+[[nodiscard]] std::vector<StressSample> run_stress_feedback(Simulation& sim, double sigma, double t_end,
+                                                            double tau_feedback, std::uint64_t sample_every,
+                                                            std::vector<double>* measured = nullptr,
+                                                            const ProgressObserver& on_progress = {});
+
 }  // namespace rheochaos::dem

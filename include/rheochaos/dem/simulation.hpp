@@ -75,7 +75,9 @@ class Simulation {
 
   // Lees–Edwards shear rate. adjust_velocities: add (rate − old rate)·y to the free particles'
   // x velocities, so that the flow profile follows the new rate.
-  void set_shear_rate(double rate, bool adjust_velocities = false);
+  // recompute_forces: re-evaluate the forces (without advancing the history) for the new
+  // image velocities; a feedback loop changing the rate during a run passes false.
+  void set_shear_rate(double rate, bool adjust_velocities = false, bool recompute_forces = true);
   // Adds rate*y − <v_x> profile to the free particles' velocities (start of a shear run).
   void impose_shear_profile();
   void set_wall_drive(const WallDrive& wall);

@@ -424,9 +424,6 @@ int run(const IntegrateOptions& o) {
     if (!std::filesystem::exists(dir / "time_series.csv")) {
       throw std::invalid_argument("cannot resume: '" + (dir / "time_series.csv").string() + "' is missing");
     }
-    if (o.field_every > 0 && !std::filesystem::exists(dir / "fields.h5")) {
-      throw std::invalid_argument("cannot resume: '" + (dir / "fields.h5").string() + "' is missing");
-    }
   }
 
   // 3. Output files.
@@ -434,15 +431,37 @@ int run(const IntegrateOptions& o) {
   if (!dir.empty()) {
     prepare_output_dir(o.common.output_dir);
     recorder.checkpoint_path = dir / "checkpoint.h5";
+    const auto new_field_file = [&](std::optional<double> from) {
+      auto attributes = as_attributes(parameters, description);
+      attributes.push_back({"field_every", static_cast<std::int64_t>(o.field_every)});
+      if (from) attributes.push_back({"fields_start_t", *from});
+      recorder.fields.emplace(dir / "fields.h5", system.discretisation().nodes(), attributes);
+    };
     if (checkpoint) {
+      // The field file first: if it is damaged nothing has been modified yet. (Its rows after
+      // the checkpoint time go, as on every resume.)
+      const auto fields_path = dir / "fields.h5";
+      if (o.field_every > 0 && std::filesystem::exists(fields_path)) {
+        try {
+          recorder.fields.emplace(io::Hdf5FieldWriter::reopen(
+              fields_path, checkpoint->t, static_cast<std::size_t>(system.discretisation().node_count())));
+        } catch (const std::runtime_error& e) {
+          throw std::invalid_argument(std::string("cannot resume: ") + e.what() + " (move it away to continue with a new field file from t = " +
+                                      format_value(checkpoint->t) + ")");
+        }
+      } else if (o.field_every > 0) {
+        std::cerr << "rheochaos: warning: " << fields_path.string() << " is missing; a new field file starts at t = "
+                  << format_value(checkpoint->t) << '\n';
+        new_field_file(checkpoint->t);
+      }
       std::vector<io::TimeSeriesRow> kept;
-      recorder.series.emplace(io::TimeSeriesWriter::resume(dir / "time_series.csv", checkpoint->t, &kept));
+      try {
+        recorder.series.emplace(io::TimeSeriesWriter::resume(dir / "time_series.csv", checkpoint->t, &kept));
+      } catch (const std::runtime_error& e) {
+        throw std::invalid_argument(std::string("cannot resume: ") + e.what());
+      }
       for (const auto& row : kept) recorder.samples.emplace_back(row.t, row.mean_gdot);
       recorder.rows = kept.size();
-      if (o.field_every > 0) {
-        recorder.fields.emplace(io::Hdf5FieldWriter::reopen(dir / "fields.h5", checkpoint->t,
-                                                            static_cast<std::size_t>(system.discretisation().node_count())));
-      }
       recorder.skip_through = checkpoint->t;
       recorder.offset = {run_counter(*checkpoint, "steps"), run_counter(*checkpoint, "rhs_evals"),
                          run_counter(*checkpoint, "jac_evals")};
@@ -457,9 +476,7 @@ int run(const IntegrateOptions& o) {
       meta.emplace_back("state_description", description);
       recorder.series.emplace(dir / "time_series.csv", meta);
       if (o.field_every > 0) {
-        auto attributes = as_attributes(parameters, description);
-        attributes.push_back({"field_every", static_cast<std::int64_t>(o.field_every)});
-        recorder.fields.emplace(dir / "fields.h5", system.discretisation().nodes(), attributes);
+        new_field_file(std::nullopt);
       } else {
         std::filesystem::remove(dir / "fields.h5", ignored);
       }

@@ -474,3 +474,28 @@ TEST(CliIntegrate, ProgressBarOnATerminalOnly) {
   EXPECT_NE(quiet.find("results written to"), std::string::npos) << quiet;
   fs::remove_all(dir);
 }
+
+// A field file damaged by a kill is reported before anything is modified; a missing one is
+// started afresh at the checkpoint time.
+TEST(CliIntegrate, ResumeWithADamagedOrMissingFieldFile) {
+  const auto dir = temp_dir("fields-damaged");
+  const auto out = dir / "run";
+  ASSERT_EQ(integrate("--output " + quoted(out) + " --stop-after 5").exit_code, 130);
+  const auto series = slurp(out / "time_series.csv");
+  { std::ofstream(out / "fields.h5", std::ios::trunc) << "torn"; }
+  const auto damaged = integrate("--output " + quoted(out) + " --resume");
+  EXPECT_EQ(damaged.exit_code, 2);
+  EXPECT_EQ(damaged.err_lines(), 1) << damaged.err;
+  EXPECT_NE(damaged.err.find("fields.h5"), std::string::npos) << damaged.err;
+  EXPECT_EQ(slurp(out / "time_series.csv"), series);
+  fs::remove(out / "fields.h5");
+  const auto resumed = integrate("--output " + quoted(out) + " --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("warning"), std::string::npos) << resumed.err;
+  const auto fields = io::read_field_file(out / "fields.h5");
+  EXPECT_EQ(fields.t.front(), 5.0);  // the first row after the checkpoint at t = 4
+  EXPECT_EQ(fields.t.back(), 30.0);
+  EXPECT_EQ(io::find_attribute(fields.attributes, "fields_start_t"), io::AttributeValue(4.0));
+  EXPECT_EQ(io::read_time_series(out / "time_series.csv").size(), 31u);
+  fs::remove_all(dir);
+}

@@ -563,9 +563,94 @@ struct FlowCurveOptions {
   double transient = 0.3;
   int blocks = 10;
   std::uint64_t sample_every = 20;
+  std::vector<double> sigmas;   // non-empty: stress-controlled scan (Lees-Edwards feedback)
+  double feedback_time = 2.0;
+  double time_per_point = 500.0;
 };
 
+// mean and block error of the second half of v
+std::pair<double, double> second_half_stats(const std::vector<double>& v, int blocks) {
+  const std::size_t start = v.size() / 2;
+  const std::size_t n = v.size() - start;
+  const auto nb = static_cast<std::size_t>(blocks);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n == 0) return {nan, nan};
+  double all = 0.0;
+  for (std::size_t k = start; k < v.size(); ++k) all += v[k];
+  all /= static_cast<double>(n);
+  if (nb < 2 || n < nb) return {all, nan};
+  const std::size_t per = n / nb;
+  std::vector<double> means(nb, 0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    for (std::size_t k = 0; k < per; ++k) means[b] += v[start + b * per + k];
+    means[b] /= static_cast<double>(per);
+  }
+  double m = 0.0;
+  for (double x : means) m += x;
+  m /= static_cast<double>(nb);
+  double var = 0.0;
+  for (double x : means) var += (x - m) * (x - m);
+  var /= static_cast<double>(nb - 1);
+  return {all, std::sqrt(var / static_cast<double>(nb))};
+}
+
+int run_flowcurve_sigma(const FlowCurveOptions& o) {
+  for (double sg : o.sigmas) model::require_positive("sigma", sg);
+  model::require_positive("--feedback-time", o.feedback_time);
+  model::require_positive("--time-per-point", o.time_per_point);
+  if (o.sample_every == 0) throw std::invalid_argument("--sample-every must be >= 1");
+  const auto settings = simulation_settings(o.system, o.contact);
+  const dem::Packing pk = build_packing(o.system);
+  dem::Simulation sim(pk.particles, pk.box, settings);
+  warn_time_step(pk.particles, settings);
+  sim.set_shear_rate(1e-3, true);
+  std::filesystem::path dir;
+  if (!o.common.output_dir.empty()) dir = prepare_output_dir(o.common.output_dir);
+  auto bar = progress_bar(o.common.json, 1.0);
+  nlohmann::json j;
+  j["particles"] = sim.particles().size();
+  j["phi"] = o.system.phi;
+  j["mode"] = "stress-controlled (Lees-Edwards feedback)";
+  j["points"] = nlohmann::json::array();
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < o.sigmas.size(); ++k) {
+    std::vector<double> measured;
+    const auto samples = dem::run_stress_feedback(sim, o.sigmas[k], o.time_per_point, o.feedback_time, o.sample_every,
+                                                  &measured, [&](double f) {
+                                                    bar->update((static_cast<double>(k) + f) / static_cast<double>(o.sigmas.size()));
+                                                  });
+    std::vector<double> rates;
+    for (const auto& s : samples) rates.push_back(s.gamma_dot);
+    const auto [rate, rate_err] = second_half_stats(rates, o.blocks);
+    const auto [sigma, sigma_err] = second_half_stats(measured, o.blocks);
+    const auto m = sim.measure();
+    rows.push_back({o.sigmas[k], rate, rate_err, sigma, sigma_err, m.pressure, m.coordination, m.sliding_fraction});
+    j["points"].push_back({{"sigma_target", o.sigmas[k]}, {"rate", number_or_null(rate)}, {"rate_err", number_or_null(rate_err)},
+                           {"sigma_xy", number_or_null(sigma)}, {"sigma_err", number_or_null(sigma_err)}});
+  }
+  bar->finish();
+  if (!dir.empty()) {
+    auto meta = run_metadata("flowcurve (stress-controlled)", o.system, o.contact);
+    meta.emplace_back("feedback_time", format_value(o.feedback_time));
+    meta.emplace_back("time_per_point", format_value(o.time_per_point));
+    io::CsvWriter csv(dir / "flowcurve.csv",
+                      {"sigma_target", "rate", "rate_err", "sigma_xy", "sigma_err", "pressure_final", "coordination_final",
+                       "sliding_fraction_final"},
+                      meta);
+    for (const auto& r : rows) csv.write_row(r);
+    std::ofstream(dir / "summary.json") << j.dump(2) << '\n';
+  }
+  if (o.common.json) {
+    print_json(j);
+  } else {
+    std::printf("%12s %14s %12s %14s %12s\n", "sigma", "rate", "err", "sigma_xy", "err");
+    for (const auto& r : rows) std::printf("%12.4g %14.6g %12.2g %14.6g %12.2g\n", r[0], r[1], r[2], r[3], r[4]);
+  }
+  return 0;
+}
+
 int run_flowcurve(const FlowCurveOptions& o) {
+  if (!o.sigmas.empty()) return run_flowcurve_sigma(o);
   if (o.rates.empty()) throw std::invalid_argument("--rates needs at least one value");
   for (double r : o.rates) {
     if (r == 0.0 || !std::isfinite(r)) throw std::invalid_argument("rate " + format_value(r) + " must be finite and non-zero");
@@ -1052,6 +1137,11 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--transient", o->transient, "Strain discarded per rate")->check(Finite)->capture_default_str();
     sub->add_option("--blocks", o->blocks, "Blocks for the error bars")->capture_default_str();
     sub->add_option("--sample-every", o->sample_every, "Steps between samples")->capture_default_str();
+    sub->add_option("--sigmas", o->sigmas, "Scan these stresses instead (Lees-Edwards rate feedback)")->check(Finite);
+    sub->add_option("--feedback-time", o->feedback_time, "Stress scan: d(rate)/dt = (sigma - sigma_xy)/this")
+        ->check(Finite)->capture_default_str();
+    sub->add_option("--time-per-point", o->time_per_point, "Stress scan: simulated time per stress (second half averaged)")
+        ->check(Finite)->capture_default_str();
     registry.push_back({sub, [o] { return run_flowcurve(*o); }});
   }
   {

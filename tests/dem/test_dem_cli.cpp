@@ -142,6 +142,26 @@ TEST(DemCli, ResumedStressRunIsBitForBitTheUninterruptedOne) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(DemCli, FlowCurvesByRateAndByStress) {
+  const auto dir = temp_dir("dem-flowcurve");
+  const auto rate = run_json("dem flowcurve --particles 300 --rates 0.01 0.04 --strain 0.6 --transient 0.2 --output " +
+                             (dir / "r").string());
+  ASSERT_EQ(rate["points"].size(), 2u);
+  const double s1 = rate["points"][0]["sigma_xy"].get<double>();
+  const double s2 = rate["points"][1]["sigma_xy"].get<double>();
+  EXPECT_GT(s1, 0.0);
+  EXPECT_GT(s2, s1);  // shear thickening in the inertial regime: sigma grows with the rate
+  EXPECT_TRUE(std::filesystem::exists(dir / "r" / "flowcurve.csv"));
+  const auto stress = run_json("dem flowcurve --particles 300 --sigmas 0.005 0.02 --time-per-point 150 --output " +
+                               (dir / "s").string());
+  ASSERT_EQ(stress["points"].size(), 2u);
+  for (const auto& p : stress["points"]) {
+    EXPECT_NEAR(p["sigma_xy"].get<double>(), p["sigma_target"].get<double>(), 0.15 * p["sigma_target"].get<double>());
+  }
+  EXPECT_GT(stress["points"][1]["rate"].get<double>(), stress["points"][0]["rate"].get<double>());
+  std::filesystem::remove_all(dir);
+}
+
 // Debian's LAMMPS on the exported deck and our DEM on the same packing give the same mean shear
 // stress within statistical error.
 TEST(DemLammps, ExportedDeckAgreesWithOwnDem) {

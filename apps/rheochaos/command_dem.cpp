@@ -14,6 +14,7 @@
 //   dem export-lammps  data.dem + in.dem for Debian's lmp (gran/hooke/history, fix deform)
 //   dem lammps-thermo  a LAMMPS log's thermo table → CSV (+ block-averaged shear stress)
 // Exit codes: 0 ok, 2 bad input (nothing written), 1 a run failed.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -1070,8 +1071,29 @@ int run_thermo(const ThermoOptions& o) {
     const auto dir = prepare_output_dir(o.common.output_dir);
     auto meta = io::provenance();
     meta.emplace_back("source", "LAMMPS log " + o.log);
-    io::CsvWriter csv(dir / "lammps_thermo.csv", t.columns, meta);
-    for (const auto& r : t.rows) csv.write_row(r);
+    {
+      io::CsvWriter csv(dir / "lammps_thermo.csv", t.columns, meta);
+      for (const auto& r : t.rows) csv.write_row(r);
+    }
+    // the same run in the shared time-series format (spectrum and fitting tools): t = Time,
+    // mean_gdot = d(v_strain)/dt, sigma_min = sigma_max = v_sigma_xy (nan where absent)
+    const auto has = [&](const std::string& c) { return std::find(t.columns.begin(), t.columns.end(), c) != t.columns.end(); };
+    if (has("Time")) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      const auto time = t.column("Time");
+      const auto step = t.column("Step");
+      const std::vector<double> strain = has("v_strain") ? t.column("v_strain") : std::vector<double>(time.size(), nan);
+      const std::vector<double> sigma = has("v_sigma_xy") ? t.column("v_sigma_xy") : std::vector<double>(time.size(), nan);
+      auto m = meta;
+      m.emplace_back("columns_from_lammps", "t = Time, mean_gdot = d(v_strain)/dt, sigma_min = sigma_max = v_sigma_xy, steps = Step");
+      io::TimeSeriesWriter ts(dir / "time_series.csv", m);
+      for (std::size_t k = 0; k < time.size(); ++k) {
+        const std::size_t a = k == 0 ? 0 : k - 1;
+        const std::size_t b = k + 1 < time.size() ? k + 1 : k;
+        const double gdot = (b > a && time[b] > time[a]) ? (strain[b] - strain[a]) / (time[b] - time[a]) : nan;
+        ts.write(io::TimeSeriesRow{time[k], gdot, nan, sigma[k], sigma[k], nan, nan, step[k], nan, nan});
+      }
+    }
   }
   if (o.common.json) {
     print_json(j);

@@ -172,7 +172,12 @@ TEST(DemLammps, ExportedDeckAgreesWithOwnDem) {
   ASSERT_TRUE(ex.contains("input"));
   const auto lmp = run_shell("cd " + (dir / "lx").string() + " && /usr/bin/lmp -in in.dem -log log.lammps");
   ASSERT_EQ(lmp.exit_code, 0) << lmp.out << lmp.err;
-  const auto lj = run_json("dem lammps-thermo " + (dir / "lx" / "log.lammps").string() + " --transient 0.5 --blocks 5");
+  const auto lj = run_json("dem lammps-thermo " + (dir / "lx" / "log.lammps").string() +
+                           " --transient 0.5 --blocks 5 --output " + (dir / "thermo").string());
+  // the shared time-series format, readable by the spectrum/fitting tools
+  const auto series = rheochaos::testing::slurp(dir / "thermo" / "time_series.csv");
+  EXPECT_NE(series.find("t,mean_gdot,wall_velocity"), std::string::npos);
+  EXPECT_NE(series.find("0.05"), std::string::npos);  // d(strain)/dt = the rate
   const auto own = run_json("dem shear --input " + (dir / "lx" / "configuration.txt").string() +
                             " --rate 0.05 --strain 3 --transient 0.5 --sample-every 20 --blocks 5 --threads 1");
   const double a = lj["sigma_xy_contact"].get<double>();

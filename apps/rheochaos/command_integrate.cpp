@@ -426,6 +426,10 @@ int run(const IntegrateOptions& o) {
     }
   }
 
+  if (!dir.empty() && std::filesystem::exists(dir) && !std::filesystem::is_directory(dir)) {
+    throw std::invalid_argument("--output '" + dir.string() + "' exists and is not a directory");
+  }
+
   // 3. Output files.
   Recorder recorder(o, parameters, description, run.t_start, run.t_end);
   if (!dir.empty()) {

@@ -291,7 +291,16 @@ TEST(CliIntegrate, BadInputIsOneLineExitTwoAndNoFiles) {
       {"--bc plate --plate-mass 0", "plate mass"},
       {"--scheme fd5", "scheme"},
       {"--resume", "checkpoint"},
+      {"--perturbation mode --mode 0", "mode"},
+      {"--checkpoint-interval 0", "checkpoint-interval"},
+      {"--output-interval 0", "output interval"},
   };
+  {
+    std::ofstream(dir / "a-file") << "x";
+    const auto result = integrate("--output " + quoted(dir / "a-file"));
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("not a directory"), std::string::npos) << result.err;
+  }
   for (const auto& [args, needle] : cases) {
     const auto out = dir / "out";
     const auto result = integrate(args + " --output " + quoted(out));

@@ -53,33 +53,65 @@ double max_abs(const std::vector<double>& v) {
 }
 
 // Resumed and uninterrupted runs agree to the integration tolerance: the solver restarts at
-// order 1 from the checkpoint, so they differ by the global error of a tolerance-controlled BDF
-// run (observed ~1e2 rtol relative to the series' scale; CVODE and IDA differ by as much).
-// Allowed: 1e3 rtol relative to the scale of each quantity.
-void expect_same_run(const fs::path& a, const fs::path& b) {
-  const auto ta = io::read_time_series(a / "time_series.csv");
-  const auto tb = io::read_time_series(b / "time_series.csv");
+// order 1 from the checkpoint, so they differ by about the run's own global error plus the
+// local errors of the restart (rtol-sized, carried along by the oscillating dynamics).
+// - With a `fine` reference (the same run at rtol/10, atol/10) the global error is measured:
+//   allowed per quantity (sup norm over the output times) 3 × |whole − fine| + 10 rtol × scale.
+//   (Observed: resume differences of 0.3–1.1 × |whole − fine|.)
+// - Runs whose steps are limited by --max-step have a global error far below rtol, so the
+//   rtol/10 run tells nothing; there the restart's local errors dominate and the bound is
+//   1e3 rtol × scale (observed up to 75 rtol × scale, in sigma(y, t)).
+double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b);
+
+double allowed(const std::vector<double>& whole, const std::vector<double>* fine) {
+  if (!fine) return 1e3 * rtol * max_abs(whole);
+  return 3 * max_abs_difference(whole, *fine) + 10 * rtol * max_abs(whole);
+}
+
+double max_abs_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+  return d;
+}
+
+std::vector<double> column(const std::vector<io::TimeSeriesRow>& rows, double io::TimeSeriesRow::*member) {
+  std::vector<double> v;
+  for (const auto& r : rows) v.push_back(r.*member);
+  return v;
+}
+
+// The reference at rtol/10 for the run with these extra flags.
+void run_fine_reference(const std::string& extra, const fs::path& out) {
+  const auto result = integrate(extra + " --rtol 1e-9 --atol 1e-11 --output " + quoted(out));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+}
+
+void expect_same_run(const fs::path& whole, const fs::path& resumed, const fs::path& fine = {}) {
+  const bool measured = !fine.empty();
+  const auto ta = io::read_time_series(whole / "time_series.csv");
+  const auto tb = io::read_time_series(resumed / "time_series.csv");
+  const auto tf = measured ? io::read_time_series(fine / "time_series.csv") : ta;
   ASSERT_EQ(ta.size(), tb.size());
-  std::vector<double> scale_g, scale_s;
-  for (const auto& r : ta) {
-    scale_g.push_back(r.mean_gdot);
-    scale_s.push_back(r.sigma_max);
+  ASSERT_EQ(ta.size(), tf.size());
+  for (std::size_t i = 0; i < ta.size(); ++i) EXPECT_EQ(ta[i].t, tb[i].t) << "row " << i;
+  using R = io::TimeSeriesRow;
+  for (auto [member, name] : {std::pair{&R::mean_gdot, "mean_gdot"}, std::pair{&R::wall_velocity, "wall_velocity"},
+                              std::pair{&R::sigma_max, "sigma_max"}, std::pair{&R::gdot_max, "gdot_max"}}) {
+    const auto a = column(ta, member), b = column(tb, member), f = column(tf, member);
+    EXPECT_LE(max_abs_difference(a, b), allowed(a, measured ? &f : nullptr))
+        << name << ": resumed vs uninterrupted " << max_abs_difference(a, b) << ", uninterrupted vs rtol/10 "
+        << (measured ? max_abs_difference(a, f) : std::nan(""));
   }
-  const double tol_g = 1e3 * rtol * max_abs(scale_g), tol_s = 1e3 * rtol * max_abs(scale_s);
-  for (std::size_t i = 0; i < ta.size(); ++i) {
-    EXPECT_EQ(ta[i].t, tb[i].t) << "row " << i;
-    EXPECT_NEAR(ta[i].mean_gdot, tb[i].mean_gdot, tol_g) << "t = " << ta[i].t;
-    EXPECT_NEAR(ta[i].wall_velocity, tb[i].wall_velocity, 10 * tol_g) << "t = " << ta[i].t;  // L = 10
-    EXPECT_NEAR(ta[i].sigma_max, tb[i].sigma_max, tol_s) << "t = " << ta[i].t;
-  }
-  const auto fa = io::read_field_file(a / "fields.h5");
-  const auto fb = io::read_field_file(b / "fields.h5");
+  const auto fa = io::read_field_file(whole / "fields.h5");
+  const auto fb = io::read_field_file(resumed / "fields.h5");
+  const auto ff = measured ? io::read_field_file(fine / "fields.h5") : fa;
   ASSERT_EQ(fa.t, fb.t);
   ASSERT_EQ(fa.sigma.size(), fb.sigma.size());
-  const double tol_field = 1e3 * rtol * max_abs(fa.sigma);
-  double worst = 0;
-  for (std::size_t i = 0; i < fa.sigma.size(); ++i) worst = std::max(worst, std::fabs(fa.sigma[i] - fb.sigma[i]));
-  EXPECT_LE(worst, tol_field);
+  ASSERT_EQ(fa.sigma.size(), ff.sigma.size());
+  EXPECT_LE(max_abs_difference(fa.sigma, fb.sigma), allowed(fa.sigma, measured ? &ff.sigma : nullptr))
+      << "sigma(y, t): resumed vs uninterrupted " << max_abs_difference(fa.sigma, fb.sigma);
+  EXPECT_LE(max_abs_difference(fa.w, fb.w), allowed(fa.w, measured ? &ff.w : nullptr))
+      << "w(y, t): resumed vs uninterrupted " << max_abs_difference(fa.w, fb.w);
 }
 
 int count_rows(const fs::path& csv) {
@@ -181,9 +213,13 @@ TEST(CliIntegrate, StopThenResumeMatchesAnUninterruptedRun) {
   const auto j = json::parse(resumed.out);
   EXPECT_EQ(j.at("resumed_from").get<double>(), 11.0);
   EXPECT_EQ(j.at("t_end").get<double>(), 30.0);
-  expect_same_run(dir / "whole", dir / "split");
+  run_fine_reference("", dir / "fine");
+  expect_same_run(dir / "whole", dir / "split", dir / "fine");
   const auto whole = json::parse(slurp(dir / "whole" / "summary.json"));
-  EXPECT_NEAR(j.at("mean_gdot").get<double>(), whole.at("mean_gdot").get<double>(), 1e3 * rtol * 0.06);
+  const auto series_whole = column(io::read_time_series(dir / "whole" / "time_series.csv"), &io::TimeSeriesRow::mean_gdot);
+  const auto series_fine = column(io::read_time_series(dir / "fine" / "time_series.csv"), &io::TimeSeriesRow::mean_gdot);
+  EXPECT_LE(std::fabs(j.at("mean_gdot").get<double>() - whole.at("mean_gdot").get<double>()),
+            allowed(series_whole, &series_fine));
   // Resuming a finished run changes nothing.
   const auto before = slurp(dir / "split" / "time_series.csv");
   const auto again = integrate("--output " + quoted(dir / "split") + " --resume");
@@ -198,7 +234,8 @@ TEST(CliIntegrate, IdaStopThenResumeMatchesAnUninterruptedRun) {
   ASSERT_EQ(integrate("--integrator ida --output " + quoted(dir / "whole")).exit_code, 0);
   EXPECT_EQ(integrate("--integrator ida --output " + quoted(dir / "split") + " --stop-after 7").exit_code, 130);
   ASSERT_EQ(integrate("--integrator ida --output " + quoted(dir / "split") + " --resume").exit_code, 0);
-  expect_same_run(dir / "whole", dir / "split");
+  run_fine_reference("--integrator ida", dir / "fine");
+  expect_same_run(dir / "whole", dir / "split", dir / "fine");
   fs::remove_all(dir);
 }
 
@@ -239,7 +276,7 @@ TEST(CliIntegrate, SignalWritesACheckpointAndResumeFinishesTheRun) {
     EXPECT_EQ(io::read_field_file(out / "fields.h5").rows(), rows.size());
     const auto resumed = run_shell(cli + " " + base + slow + " --output " + quoted(out) + " --resume");
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-    expect_same_run(dir / "whole", out);
+    expect_same_run(dir / "whole", out);  // step-limited: 1e3 rtol bound
   }
   fs::remove_all(dir);
 }
@@ -393,7 +430,7 @@ TEST(CliIntegrate, HardKillThenResumeDropsRowsAfterTheCheckpoint) {
   EXPECT_GE(io::read_field_file(out / "fields.h5").rows(), 4u);  // readable after kill -9
   const auto resumed = run_shell(cli + " " + base + slow + " --output " + quoted(out) + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_run(dir / "whole", out);
+  expect_same_run(dir / "whole", out);  // step-limited: 1e3 rtol bound
   fs::remove_all(dir);
 }
 

@@ -6,6 +6,10 @@
 #include <limits>
 #include <stdexcept>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace rheochaos::dem {
 namespace {
 
@@ -31,7 +35,7 @@ inline void consider(const Particles& p, const Box& box, double skin, std::size_
 // Replaces `pairs` by the sorted keys, carrying the history of pairs that persist (merge of two
 // sorted sequences), and builds the incidence lists.
 void install(std::vector<Key>& keys, std::size_t n, PairList& pairs) {
-  std::sort(keys.begin(), keys.end());
+  if (!std::is_sorted(keys.begin(), keys.end())) std::sort(keys.begin(), keys.end());
   const std::size_t m = keys.size();
   std::vector<std::uint32_t> first(m), second(m);
   std::vector<double> xi(m, 0.0);
@@ -81,7 +85,8 @@ void build_pair_list_brute_force(const Particles& p, const Box& box, double skin
   install(keys, n, pairs);
 }
 
-void build_pair_list(const Particles& p, const Box& box, double skin, PairList& pairs, NeighborStats& stats) {
+void build_pair_list(const Particles& p, const Box& box, double skin, PairList& pairs, NeighborStats& stats,
+                     int threads) {
   const std::size_t n = p.size();
   if (n > std::numeric_limits<std::uint32_t>::max() / 4) throw std::invalid_argument("too many particles");
   ++stats.builds;
@@ -109,50 +114,83 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   const double cw = box.lx / static_cast<double>(nx);
   const double ch = (yhi - ylo) / static_cast<double>(ny);
   const auto ncell = static_cast<std::size_t>(nx * ny);
-  std::vector<std::uint32_t> cell_of(n), start(ncell + 1, 0), members(n);
+  std::vector<std::uint32_t> cell_x(n), cell_y(n), start(ncell + 1, 0), members(n);
   for (std::size_t i = 0; i < n; ++i) {
     auto cx = static_cast<long>(p.x[i] / cw);
     auto cy = static_cast<long>((p.y[i] - ylo) / ch);
     cx = std::clamp(cx, 0L, nx - 1);
     cy = std::clamp(cy, 0L, ny - 1);
-    cell_of[i] = static_cast<std::uint32_t>(cy * nx + cx);
-    ++start[cell_of[i] + 1];
+    cell_x[i] = static_cast<std::uint32_t>(cx);
+    cell_y[i] = static_cast<std::uint32_t>(cy);
+    ++start[static_cast<std::size_t>(cy * nx + cx) + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) members[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      members[fill[static_cast<std::size_t>(cell_y[i]) * static_cast<std::size_t>(nx) + cell_x[i]]++] =
+          static_cast<std::uint32_t>(i);
+    }
+  }
+  // Full stencil per particle i, keeping j > i: every pair once, and the keys come out sorted
+  // by (i, j) when the particles are visited in index order (threads take contiguous blocks of
+  // i and their buffers are concatenated in order), so no global sort is needed.
+  const auto wrapc = [nx](long c) { return static_cast<std::size_t>(((c % nx) + nx) % nx); };
+  int nt = 1;
+#ifdef _OPENMP
+  nt = threads > 0 ? threads : omp_get_max_threads();
+#else
+  (void)threads;
+#endif
+  std::vector<std::vector<Key>> buffers(static_cast<std::size_t>(nt));
+  const auto ni = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel num_threads(nt)
+  {
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    std::vector<Key>& out = buffers[static_cast<std::size_t>(t)];
+    out.reserve(static_cast<std::size_t>(4 * n / static_cast<std::size_t>(nt) + 16));
+    std::vector<std::uint32_t> mine;
+    const auto scan_cell = [&](std::size_t i, std::size_t c) {
+      for (auto s = start[c]; s < start[c + 1]; ++s) {
+        const std::uint32_t j = members[s];
+        if (j <= i || both_fixed(p, i, j)) continue;
+        const auto g = minimum_image(box, p.x[i], p.y[i], p.x[j], p.y[j]);
+        const double r = p.radius[i] + p.radius[j] + skin;
+        if (g.dx * g.dx + g.dy * g.dy < r * r) mine.push_back(j);
+      }
+    };
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t ii = 0; ii < ni; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const long cx = cell_x[i];
+      const long cy = cell_y[i];
+      mine.clear();
+      for (long dy = -1; dy <= 1; ++dy) {
+        const long ry = cy + dy;
+        if (ry >= 0 && ry < ny) {
+          for (long dx = -1; dx <= 1; ++dx) scan_cell(i, static_cast<std::size_t>(ry) * static_cast<std::size_t>(nx) + wrapc(cx + dx));
+        } else if (box.periodic_y) {
+          // across the sheared boundary: the row above (row 0) is displaced by +shift, the row
+          // below (row ny−1) by −shift
+          const double off = (ry == ny) ? box.shift : -box.shift;
+          const std::size_t row = (ry == ny) ? 0 : static_cast<std::size_t>(ny - 1);
+          const auto jlo = static_cast<long>(std::floor((static_cast<double>(cx) * cw - off - rc) / cw));
+          const auto jhi = static_cast<long>(std::floor((static_cast<double>(cx + 1) * cw - off + rc) / cw));
+          for (long c = jlo; c <= jhi && c - jlo < nx; ++c) scan_cell(i, row * static_cast<std::size_t>(nx) + wrapc(c));
+        }
+      }
+      std::sort(mine.begin(), mine.end());
+      for (const std::uint32_t j : mine) out.push_back(make_key(static_cast<std::uint32_t>(i), j));
+    }
   }
   std::vector<Key> keys;
-  keys.reserve(pairs.size() + n * 4);
-  const auto cell = [&](long cx, long cy) {
-    cx = ((cx % nx) + nx) % nx;
-    return static_cast<std::size_t>(cy * nx + cx);
-  };
-  const auto scan = [&](std::size_t a, std::size_t b) {  // all i in cell a with all j in cell b
-    for (auto s = start[a]; s < start[a + 1]; ++s) {
-      for (auto t = start[b]; t < start[b + 1]; ++t) consider(p, box, skin, members[s], members[t], keys);
-    }
-  };
-  for (long cy = 0; cy < ny; ++cy) {
-    for (long cx = 0; cx < nx; ++cx) {
-      const std::size_t a = cell(cx, cy);
-      for (auto s = start[a]; s < start[a + 1]; ++s) {  // within the cell
-        for (auto t = s + 1; t < start[a + 1]; ++t) consider(p, box, skin, members[s], members[t], keys);
-      }
-      scan(a, cell(cx + 1, cy));
-      if (cy + 1 < ny) {
-        for (long d = -1; d <= 1; ++d) scan(a, cell(cx + d, cy + 1));
-      } else if (box.periodic_y) {
-        // the row above is row 0 seen through the sheared boundary: displaced by +shift
-        const double xlo = static_cast<double>(cx) * cw - box.shift - rc;
-        const double xhi = static_cast<double>(cx + 1) * cw - box.shift + rc;
-        const auto jlo = static_cast<long>(std::floor(xlo / cw));
-        const auto jhi = static_cast<long>(std::floor(xhi / cw));
-        for (long j = jlo; j <= jhi && j - jlo < nx; ++j) scan(a, cell(j, 0));
-      }
-    }
-  }
+  std::size_t total = 0;
+  for (const auto& b : buffers) total += b.size();
+  keys.reserve(total);
+  for (const auto& b : buffers) keys.insert(keys.end(), b.begin(), b.end());
   install(keys, n, pairs);
 }
 

@@ -106,7 +106,7 @@ Simulation::Simulation(Particles particles, Box box, SimulationSettings settings
 }
 
 void Simulation::rebuild_neighbors() {
-  build_pair_list(p_, box_, settings_.skin, pairs_, stats_);
+  build_pair_list(p_, box_, settings_.skin, pairs_, stats_, settings_.threads);
   std::fill(disp_x_.begin(), disp_x_.end(), 0.0);
   std::fill(disp_y_.begin(), disp_y_.end(), 0.0);
   max_disp_ = 0.0;

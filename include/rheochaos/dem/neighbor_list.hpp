@@ -12,9 +12,10 @@ struct NeighborStats {
 };
 
 // Rebuilds `pairs` for the current positions: pairs with |r_ij| < r_i + r_j + skin, excluding
-// pairs of two non-free particles. Keeps ξ/state of pairs present before. Serial, O(N).
+// pairs of two non-free particles. Keeps ξ/state of pairs present before. O(N); the search is
+// parallel over particles (threads: 0 = OpenMP default) and its result independent of threads.
 void build_pair_list(const Particles& p, const Box& box, double skin, PairList& pairs,
-                     NeighborStats& stats);
+                     NeighborStats& stats, int threads = 1);
 
 // Reference: all pairs within r_i + r_j + skin by brute force (tests).
 void build_pair_list_brute_force(const Particles& p, const Box& box, double skin, PairList& pairs);

@@ -250,6 +250,14 @@ Eigen::MatrixXd SemiDiscreteSystem::jacobian(const std::vector<double>& u) const
   return J;
 }
 
+void SemiDiscreteSystem::jacobian_vector_product(const double* u, const double* v, double* Jv) const {
+  values_work_.resize(pattern_.size());
+  jacobian_values(u, values_work_.data());
+  std::fill(Jv, Jv + size_, 0.0);
+  for (std::size_t k = 0; k < pattern_.size(); ++k)
+    Jv[pattern_[k].first] += values_work_[k] * v[pattern_[k].second];
+}
+
 std::vector<double> SemiDiscreteSystem::pack(const std::vector<double>& sigma,
                                              const std::vector<double>& w,
                                              double plate_velocity) const {

@@ -59,6 +59,14 @@ TEST_P(JacobianTest, AnalyticMatchesDifferenceQuotient) {
     }
     const double scale = Jfd.cwiseAbs().maxCoeff();
     EXPECT_LT((J - Jfd).cwiseAbs().maxCoeff(), 1e-6 * scale) << "seed " << seed;
+    // Tangent-linear product equals the dense Jacobian times a vector.
+    {
+      Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+      std::vector<double> Jv(n);
+      sys.jacobian_vector_product(u.data(), v.data(), Jv.data());
+      const Eigen::VectorXd expected = J * v;
+      for (int i = 0; i < n; ++i) EXPECT_NEAR(Jv[i], expected[i], 1e-12 * (1 + J.cwiseAbs().maxCoeff()));
+    }
     // Every nonzero of the difference quotient lies in the declared pattern.
     Eigen::MatrixXd in_pattern = Eigen::MatrixXd::Zero(n, n);
     for (auto [r, col] : sys.jacobian_pattern()) in_pattern(r, col) = 1;

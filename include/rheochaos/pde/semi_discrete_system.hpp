@@ -80,6 +80,8 @@ class SemiDiscreteSystem {
 
   // Dense ∂f/∂u (for tests, small systems, tangent-linear dynamics).
   [[nodiscard]] Eigen::MatrixXd jacobian(const std::vector<double>& u) const;
+  // Tangent-linear right-hand side: Jv = (∂f/∂u)(u) · v, in O(nonzeros) (pointers to size()).
+  void jacobian_vector_product(const double* u, const double* v, double* Jv) const;
 
   // State from nodal fields: sigma and w at every node (sigma at fixed/dependent nodes is
   // ignored: it follows from the unknowns); V for the plate.
@@ -116,7 +118,7 @@ class SemiDiscreteSystem {
   std::vector<RowPlan> plan_;
   std::vector<int> plate_pos_;
   int plate_diag_ = -1;
-  mutable std::vector<double> sigma_work_, s_work_;
+  mutable std::vector<double> sigma_work_, s_work_, values_work_;
   void assemble(const double* u, const double* udot, double cj, bool residual_form,
                 double* values) const;
 };

@@ -123,7 +123,7 @@ TEST(Checkpoint, KillDuringReplaceNeverLeavesATornCheckpoint) {
       }
       ::_exit(3);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(15 + 7 * trial));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20 + 15 * trial));
     ::kill(child, SIGKILL);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);

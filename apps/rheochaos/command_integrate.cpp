@@ -341,8 +341,6 @@ class Recorder final : public pde::IntegrationObserver {
   std::chrono::steady_clock::time_point last_checkpoint_;
 };
 
-pde::Scheme scheme_of(const std::string& name) { return pde::parse_scheme(name); }
-
 // ---- the command ---------------------------------------------------------------------------
 int run(const IntegrateOptions& o) {
   // 1. Settings, validated completely before anything is written.
@@ -355,7 +353,7 @@ int run(const IntegrateOptions& o) {
   run.plate_mass = o.plate_mass;
   run.length = o.length;
   run.points = o.points;
-  run.scheme = scheme_of(o.scheme);
+  run.scheme = pde::parse_scheme(o.scheme);
   run.solver.integrator = pde::parse_integrator(o.integrator);
   run.solver.rtol = o.rtol;
   run.solver.atol = o.atol;

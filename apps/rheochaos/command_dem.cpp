@@ -955,10 +955,48 @@ struct ExportOptions {
   double rate = 1e-2;
   double strain = 1.0;
   std::uint64_t thermo_every = 20;
+  std::optional<double> sigma;  // given: the stress-control (walls) deck
+  double t_end = 100.0;
+  double layer = 1.5;
 };
+
+int run_export_walls(const ExportOptions& o) {
+  const auto settings = simulation_settings(o.system, o.contact);
+  const dem::Packing periodic = build_packing(o.system);
+  const dem::Packing pk = dem::make_wall_geometry(periodic, dem::WallSetup{o.layer});
+  dem::check_time_step(settings.dt, dem::shortest_contact_time(pk.particles, settings.contact));
+  dem::LammpsWallSettings ls;
+  ls.contact = settings.contact;
+  ls.dt = settings.dt;
+  ls.skin = settings.skin;
+  ls.sigma = *o.sigma;
+  ls.t_end = o.t_end;
+  ls.thermo_every = o.thermo_every;
+  ls.title = "rheochaos dem export (stress control): N=" + std::to_string(pk.particles.size()) +
+             " phi=" + format_value(o.system.phi) + " seed=" + std::to_string(o.system.seed) +
+             " sigma=" + format_value(*o.sigma);
+  const auto deck = dem::export_lammps_walls(pk.particles, pk.box, ls);
+  const auto dir = prepare_output_dir(o.common.output_dir);
+  std::ofstream(dir / "data.dem") << deck.data;
+  std::ofstream(dir / "in.dem") << deck.input;
+  nlohmann::json j;
+  j["data"] = (dir / "data.dem").string();
+  j["input"] = (dir / "in.dem").string();
+  j["steps"] = deck.steps;
+  j["particles"] = pk.particles.size();
+  j["gap"] = dem::wall_gap(pk.particles);
+  if (o.common.json) {
+    print_json(j);
+  } else {
+    std::printf("wrote %s and %s (%llu steps); run: cd %s && lmp -in in.dem\n", j["input"].get<std::string>().c_str(),
+                j["data"].get<std::string>().c_str(), static_cast<unsigned long long>(deck.steps), dir.c_str());
+  }
+  return 0;
+}
 
 int run_export(const ExportOptions& o) {
   if (o.common.output_dir.empty()) throw std::invalid_argument("export-lammps needs --output DIR");
+  if (o.sigma) return run_export_walls(o);
   const auto settings = simulation_settings(o.system, o.contact);
   const dem::Packing pk = build_packing(o.system);
   dem::check_time_step(settings.dt, dem::shortest_contact_time(pk.particles, settings.contact));
@@ -1077,21 +1115,32 @@ int run_thermo(const ThermoOptions& o) {
     }
     // the same run in the shared time-series format (spectrum and fitting tools): t = Time,
     // mean_gdot = d(v_strain)/dt, sigma_min = sigma_max = v_sigma_xy (nan where absent)
-    const auto has = [&](const std::string& c) { return std::find(t.columns.begin(), t.columns.end(), c) != t.columns.end(); };
-    if (has("Time")) {
+    const auto has_column = [&](const std::string& c) {
+      return std::find(t.columns.begin(), t.columns.end(), c) != t.columns.end();
+    };
+    if (has_column("Time")) {
       const double nan = std::numeric_limits<double>::quiet_NaN();
       const auto time = t.column("Time");
       const auto step = t.column("Step");
-      const std::vector<double> strain = has("v_strain") ? t.column("v_strain") : std::vector<double>(time.size(), nan);
-      const std::vector<double> sigma = has("v_sigma_xy") ? t.column("v_sigma_xy") : std::vector<double>(time.size(), nan);
+      const auto col = [&](const std::string& c) {
+        return has_column(c) ? t.column(c) : std::vector<double>(time.size(), nan);
+      };
+      const auto strain = col("v_strain");
+      const auto sigma = col("v_sigma_xy");
+      const auto wall_gdot = col("v_gdot");   // stress-control deck
+      const auto wall_v = col("v_vwall");
+      const bool walls = has_column("v_gdot");
       auto m = meta;
-      m.emplace_back("columns_from_lammps", "t = Time, mean_gdot = d(v_strain)/dt, sigma_min = sigma_max = v_sigma_xy, steps = Step");
+      m.emplace_back("columns_from_lammps", walls ? "t = Time, mean_gdot = v_gdot, wall_velocity = v_vwall, steps = Step"
+                                                  : "t = Time, mean_gdot = d(v_strain)/dt, sigma_min = sigma_max = "
+                                                    "v_sigma_xy, steps = Step");
       io::TimeSeriesWriter ts(dir / "time_series.csv", m);
       for (std::size_t k = 0; k < time.size(); ++k) {
         const std::size_t a = k == 0 ? 0 : k - 1;
         const std::size_t b = k + 1 < time.size() ? k + 1 : k;
-        const double gdot = (b > a && time[b] > time[a]) ? (strain[b] - strain[a]) / (time[b] - time[a]) : nan;
-        ts.write(io::TimeSeriesRow{time[k], gdot, nan, sigma[k], sigma[k], nan, nan, step[k], nan, nan});
+        double gdot = (b > a && time[b] > time[a]) ? (strain[b] - strain[a]) / (time[b] - time[a]) : nan;
+        if (walls) gdot = wall_gdot[k];
+        ts.write(io::TimeSeriesRow{time[k], gdot, wall_v[k], sigma[k], sigma[k], nan, nan, step[k], nan, nan});
       }
     }
   }
@@ -1201,6 +1250,10 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--rate", o->rate, "Shear rate")->check(Finite)->capture_default_str();
     sub->add_option("--strain", o->strain, "Total strain")->check(Finite)->capture_default_str();
     sub->add_option("--thermo-every", o->thermo_every, "Steps between thermo rows")->capture_default_str();
+    sub->add_option("--sigma", o->sigma, "Instead: the stress-control deck (walls) at this shear stress")->check(Finite);
+    sub->add_option("--t-end", o->t_end, "Stress control: simulated time")->check(Finite)->capture_default_str();
+    sub->add_option("--layer", o->layer, "Stress control: boundary-layer thickness in largest diameters")
+        ->check(Finite)->capture_default_str();
     registry.push_back({sub, [o] { return run_export(*o); }});
   }
   {

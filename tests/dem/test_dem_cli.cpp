@@ -190,3 +190,41 @@ TEST(DemLammps, ExportedDeckAgreesWithOwnDem) {
                                                                    << " +- " << eb;
   std::filesystem::remove_all(dir);
 }
+
+// The exported stress-control deck (frozen bottom, rigid top wall pushed by sigma*lx) run by
+// Debian's LAMMPS gives the strain rate of our own walls run within the scatter of these short
+// runs (the decks differ in m_eff of wall contacts, see lammps.hpp).
+TEST(DemLammps, ExportedStressControlDeckFlowsLikeOwnDem) {
+  if (!std::filesystem::exists("/usr/bin/lmp")) GTEST_SKIP() << "Debian's lammps not installed";
+  const auto dir = temp_dir("dem-lammps-walls");
+  const std::string sys = "--particles 400 --phi 0.8 --seed 2 --sigma 0.02 --t-end 200";
+  (void)run_json("dem export-lammps " + sys + " --thermo-every 20 --output " + (dir / "lw").string());
+  const auto lmp = run_shell("cd " + (dir / "lw").string() + " && /usr/bin/lmp -in in.dem -log log.lammps");
+  ASSERT_EQ(lmp.exit_code, 0) << lmp.out << lmp.err;
+  (void)run_json("dem lammps-thermo " + (dir / "lw" / "log.lammps").string() + " --output " + (dir / "th").string());
+  std::istringstream in(rheochaos::testing::slurp(dir / "th" / "time_series.csv"));
+  std::string line;
+  double sum = 0.0;
+  int n = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    const double t = std::stod(line);
+    const double gdot = std::stod(line.substr(line.find(',') + 1));
+    if (t >= 100.0) {
+      sum += gdot;
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 10);
+  const double lammps = sum / n;
+  const auto own = run_json("dem stress " + sys + " --threads 1");
+  const double ours = own["mean_gamma_dot_second_half"].get<double>();
+  EXPECT_GT(lammps, 0.0);
+  EXPECT_NEAR(lammps, ours, 0.3 * ours) << "LAMMPS " << lammps << ", own " << ours;
+  std::filesystem::remove_all(dir);
+}

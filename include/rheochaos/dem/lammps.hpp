@@ -42,6 +42,25 @@ struct LammpsExport {
 // geometry, k_t/eta_t given as 0 are fine).
 [[nodiscard]] LammpsExport export_lammps(const Particles& p, const Box& box, const LammpsDeckSettings& s);
 
+// Stress control in the walls geometry (make_wall_geometry): atom types 1 free, 2 frozen
+// (fix freeze: at rest, and LAMMPS then uses m_eff = m_free for their contacts, as we do), 3 the
+// top wall: fix aveforce σ·lx/N_wall 0 NULL (every wall disk gets the mean x force plus its share
+// of σ·lx; equal masses → rigid motion), fix setforce NULL 0 NULL (no motion in y), fix nve (no
+// rotation).
+// Pairs within the boundary layers are excluded. Thermo: v_gdot = vcm(wall,x)/H, v_vwall.
+// Difference: LAMMPS uses m_eff = m_i m_j/(m_i + m_j) for wall–free contacts, we use m_free.
+struct LammpsWallSettings {
+  ContactParameters contact;
+  double dt = 0.05;
+  double skin = 0.3;
+  double sigma = 0.01;
+  double t_end = 100.0;
+  std::uint64_t thermo_every = 20;
+  std::string data_file = "data.dem";
+  std::string title = "rheochaos dem export (stress control)";
+};
+[[nodiscard]] LammpsExport export_lammps_walls(const Particles& p, const Box& box, const LammpsWallSettings& s);
+
 // Thermo output of a LAMMPS log: the columns of the header line ("Step Time ...") and the rows
 // up to "Loop time". All runs of the log are concatenated (a header repeated with the same
 // columns continues the table). Throws std::runtime_error if no thermo table is found or a row

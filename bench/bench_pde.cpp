@@ -16,6 +16,7 @@ void run_case(benchmark::State& state, double length, int points, double t_end,
   pde::RunSettings run;
   run.phi = 0.7975;
   run.model.Gamma = 1e-3;
+  run.model.relaxation_rate = model::RelaxationRate::absolute;  // as measured in notes/pde-benchmark.md
   run.sigma0 = 0.17;
   run.length = length;
   run.points = points;

@@ -273,11 +273,13 @@ class Recorder final : public pde::IntegrationObserver {
   std::size_t rows = 0;                                             // time-series rows, whole run
   std::unique_ptr<io::ProgressBar> progress;
   int new_rows = 0;
+  Counters last_counters;  // at the last recorded output
 
   void on_output(const pde::Snapshot& s) override {
     if (progress) progress->update(s.t);
     if (s.t <= skip_through) return;  // the resume time itself was recorded before the kill
     const Counters now = totals(s.stats);
+    last_counters = now;
     io::TimeSeriesRow row{s.t,           s.mean_gdot,   s.wall_velocity,
                           s.min_sigma,   s.max_sigma,   s.min_gdot,
                           s.max_gdot,    static_cast<double>(now.steps), static_cast<double>(now.rhs_evals),
@@ -498,7 +500,19 @@ int run(const IntegrateOptions& o) {
                                               : io::ProgressBar::Mode::automatic;
     recorder.progress = std::make_unique<io::ProgressBar>(t_from, run.t_end, stderr, mode);
     SignalGuard signals;
-    summary = pde::integrate(run, {&recorder}, &stop_requested);
+    try {
+      summary = pde::integrate(run, {&recorder}, &stop_requested);
+    } catch (const pde::IntegrationError& e) {
+      // Keep the last good state for inspection or a resume with other settings.
+      recorder.progress->finish();
+      std::string saved;
+      if (!recorder.checkpoint_path.empty() && e.last_good_state().t > recorder.skip_through) {
+        recorder.save(e.last_good_state().t, e.last_good_state().unknowns, recorder.last_counters);
+        saved = "; the last good state (t = " + format_value(e.last_good_state().t) + ") is in " +
+                recorder.checkpoint_path.string();
+      }
+      throw std::runtime_error(e.what() + saved);
+    }
     recorder.progress->finish();
     stopped = summary->stopped;
     totals = recorder.totals(summary->stats);

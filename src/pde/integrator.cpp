@@ -115,6 +115,7 @@ void RunSettings::validate() const {
     bad("atol = " + format_value(s.atol) + " is outside (0, 1]");
   }
   model::require_non_negative("max step", s.max_step);
+  model::require_positive("divergence limit", s.divergence_limit);
   model::require_non_negative("initial step", s.initial_step);
   if (s.max_order < 1 || s.max_order > 5) {
     bad("max order = " + std::to_string(s.max_order) + " is outside 1..5");
@@ -276,8 +277,25 @@ RunSummary integrate(const RunSettings& run, const std::vector<IntegrationObserv
   const double half = 0.5 * (run.t_start + run.t_end);
   double sum = 0.0, sum2 = 0.0;
   const auto& weights = g.quadrature_weights();
+  State last_emitted{t0, u0};
   const auto emit = [&](double t, const std::vector<double>& u) {
     const Fields f = system.fields(u);
+    double magnitude = 0.0;
+    for (const auto* field : {&f.sigma, &f.w, &f.gdot}) {
+      for (double v : *field) magnitude = std::isnan(v) ? v : std::max(magnitude, std::fabs(v));
+    }
+    if (!(magnitude <= run.solver.divergence_limit)) {
+      std::string hint;
+      if (run.model.relaxation_rate == model::RelaxationRate::literal) {
+        hint = " (the literal relaxation rate gdot/Gamma anti-relaxes where gdot < 0; the regularised "
+               "|gdot|/Gamma form, relaxation = absolute, does not)";
+      }
+      throw IntegrationError("solution diverging: max |sigma|, |w|, |gdot| = " + format_value(magnitude) +
+                                 " exceeds the divergence limit " + format_value(run.solver.divergence_limit) +
+                                 " at t = " + format_value(t) + hint,
+                             t, last_emitted);
+    }
+    last_emitted = State{t, u};
     double integral = 0.0;
     for (std::size_t j = 0; j < weights.size(); ++j) integral += weights[j] * f.gdot[j];
     const auto [smin, smax] = std::minmax_element(f.sigma.begin(), f.sigma.end());

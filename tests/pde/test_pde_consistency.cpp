@@ -281,6 +281,7 @@ TEST(Checkpoint, StopFlagEndsTheRunCleanlyAtAnOutput) {
 TEST(Errors, NegativeStressIsRejectedAtTheCrossingTime) {
   // A deep stress dip with the microstructure far above bσ: γ̇ < 0 there drives σ through 0.
   auto run = base_run(0.7975, 0.17);
+  run.model.relaxation_rate = model::RelaxationRate::absolute;  // keeps the dip flowing through sigma = 0
   run.points = 101;
   run.t_end = 5;
   run.output_interval = 0.05;
@@ -334,4 +335,28 @@ TEST(Errors, NonFiniteStateStopsWithAnIntegrationError) {
     }
     EXPECT_TRUE(caught) << pde::to_string(integrator);
   }
+}
+
+TEST(Errors, DivergingSolutionStopsWithTheLastGoodState) {
+  // The guard compares max |σ|, |w|, |γ̇| with the limit at every output: a limit between the
+  // initial fields (σ = w = 0.17) and a growing perturbation's peak must stop the run there.
+  auto run = base_run(0.7975, 0.17);
+  run.initial.perturbation.kind = pde::PerturbationKind::mode;
+  run.initial.perturbation.mode = 1;
+  run.initial.perturbation.amplitude = 1e-3;
+  run.t_end = 30;
+  run.output_interval = 0.5;
+  run.solver.divergence_limit = 0.18;
+  Recorder seen;
+  try {
+    (void)pde::integrate(run, {&seen});
+    FAIL() << "a solution beyond the divergence limit was reported as a result";
+  } catch (const pde::IntegrationError& e) {
+    EXPECT_NE(std::string(e.what()).find("diverging"), std::string::npos) << e.what();
+    ASSERT_FALSE(seen.t.empty());
+    EXPECT_DOUBLE_EQ(e.last_good_state().t, seen.t.back());  // the last state handed to observers
+    EXPECT_GT(e.time(), e.last_good_state().t);
+  }
+  run.solver.divergence_limit = 0.0;
+  EXPECT_THROW((void)pde::integrate(run), std::invalid_argument);
 }

@@ -10,7 +10,8 @@ enum class BoundaryCondition {
   stress_both_walls,  // σ = σ₀ at y = 0 and y = L (default); modes sin(nπy/L), n ≥ 1
   stress_top,         // bottom wall at rest (∂ᵧσ = 0), σ = σ₀ at the top; cos((n+½)πy/L)
   massive_plate,      // bottom at rest, top plate of mass M per unit area driven by σ₀:
-                      // M ∂ₜ∂ᵧσ = σ₀ − σ at y = L (density 1, so M is a length)
+                      // M ∂ᵧσ = σ₀ − σ at y = L, since ∂ₜv = ∂ᵧσ there (density 1, so M
+                      // is a length)
   periodic_rate,      // mean strain rate imposed, periodic in y; modes e^{2πiny/L}
 };
 

@@ -12,7 +12,8 @@ namespace rheochaos::model {
 
 // How the relaxation rate γ̇/Γ of ∂ₜw = −(γ̇/Γ)(w − bσ) treats γ̇ < 0.
 enum class RelaxationRate {
-  literal,   // γ̇/Γ as in the paper: anti-relaxes where γ̇ < 0
+  literal,   // γ̇/Γ as in the paper: anti-relaxes where γ̇ < 0 (runs away in strong excursions);
+             // the form the linear stability of the jammed state linearises
   absolute,  // |γ̇|/Γ: rearrangements happen whatever the sign of the shear (default)
 };
 

@@ -91,6 +91,11 @@ struct SolverSettings {
   int max_order = 5;           // BDF order limit, 1…5
   long max_steps = 1'000'000;  // internal steps allowed between two output times
   double initial_step = 0.0;   // 0: the solver's estimate
+  // A run whose |σ|, |w| or |γ̇| exceeds this anywhere (model units, where the stationary
+  // states are O(1)) is diverging — e.g. the literal relaxation rate anti-relaxing where γ̇ < 0
+  // — and stops with an IntegrationError carrying the last output state, instead of reporting
+  // numbers that are meaningless.
+  double divergence_limit = 1e6;
 };
 
 // A checkpointed state: time and the raw unknown vector (SemiDiscreteSystem layout).

@@ -4,6 +4,7 @@ target_sources(rheochaos PRIVATE
   attributes.cpp
   hdf5_handles.cpp
   hdf5_field_writer.cpp
+  hdf5_map_writer.cpp
   checkpoint.cpp
   time_series_writer.cpp
   progress_bar.cpp)

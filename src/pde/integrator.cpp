@@ -90,6 +90,12 @@ void RunSettings::validate() const {
   }
   model::require_positive("L", length);
   if (points < 2) bad("points = " + std::to_string(points) + " is too few for a grid");
+  // A typo such as 10⁸ points would allocate until the machine swaps (the spectral schemes have
+  // their own, lower limit in the discretisation).
+  constexpr int max_points = 1'000'000;
+  if (points > max_points) {
+    bad("points = " + std::to_string(points) + " is too fine: at most " + std::to_string(max_points));
+  }
   model::require_finite("t_start", t_start);
   model::require_finite("t_end", t_end);
   if (!(t_end > t_start)) {

@@ -163,9 +163,9 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"stability --bogus-flag 3", "--bogus-flag"},
                       BadInput{"teleport", "teleport"},
                       BadInput{"", "subcommand"}),
-    [](const ::testing::TestParamInfo<BadInput>& info) {
-      std::string name = std::to_string(info.index) + "_";
-      for (char ch : info.param.args) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    [](const ::testing::TestParamInfo<BadInput>& case_info) {
+      std::string name = std::to_string(case_info.index) + "_";
+      for (char ch : case_info.param.args) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });
 

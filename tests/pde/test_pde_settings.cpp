@@ -37,6 +37,9 @@ TEST(PdeSettings, GridTooCoarseForTheScheme) {
   expect_rejected(run, "4 points");
   run.points = 2000;
   expect_rejected(run, "too fine");
+  run.scheme = pde::Scheme::fd2;
+  run.points = 100'000'000;  // would allocate gigabytes before the first step
+  expect_rejected(run, "too fine");
 }
 
 TEST(PdeSettings, LengthAndTimes) {

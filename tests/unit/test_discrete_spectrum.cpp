@@ -83,9 +83,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{BoundaryCondition::periodic_rate, StationaryState::flow, 0.79, 0.5},
                       Case{BoundaryCondition::stress_both_walls, StationaryState::jammed, 0.8035, 0.3},  // jam stable
                       Case{BoundaryCondition::stress_top, StationaryState::jammed, 0.7975, 0.17}),       // unstable
-    [](const ::testing::TestParamInfo<Case>& info) {
-      return std::string(model::to_string(info.param.bc)) +
-             (info.param.state == StationaryState::flow ? "_flow_" : "_jammed_") + std::to_string(info.index);
+    [](const ::testing::TestParamInfo<Case>& case_info) {
+      return std::string(model::to_string(case_info.param.bc)) +
+             (case_info.param.state == StationaryState::flow ? "_flow_" : "_jammed_") + std::to_string(case_info.index);
     });
 
 TEST(DiscreteSpectrumGrid, FiniteDifferenceModesAreEigenvectors) {

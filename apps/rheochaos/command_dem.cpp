@@ -8,8 +8,10 @@
 // Subcommands (each a Command of its own):
 //   dem collide        restitution and contact time, simulated and closed form
 //   dem shear          σ_xy, pressure, coordination, Coulomb fraction at fixed γ̇
-//                      (checkpoint.h5 + --resume continue bit-for-bit)
-//   dem flowcurve      scan of γ̇ → flowcurve.csv
+//                      (checkpoint.h5 + --resume continue bit-for-bit; fields.h5 profiles,
+//                      stress_maps.h5 2D maps)
+//   dem flowcurve      scan of γ̇ → flowcurve.csv (checkpoint.h5 after every point with
+//                      --output; --resume continues bit-for-bit)
 //   dem stress         walls geometry at applied σ → time_series.csv (γ̇(t), wall velocity)
 //   dem export-lammps  data.dem + in.dem for Debian's lmp (gran/hooke/history, fix deform)
 //   dem lammps-thermo  a LAMMPS log's thermo table → CSV (+ block-averaged shear stress)
@@ -33,6 +35,7 @@
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/csv_writer.hpp"
 #include "rheochaos/io/hdf5_field_writer.hpp"
+#include "rheochaos/io/hdf5_map_writer.hpp"
 #include "rheochaos/io/progress_bar.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
 #include "rheochaos/model/validation.hpp"
@@ -284,16 +287,22 @@ std::unique_ptr<io::ProgressBar> progress_bar(bool json, double end) {
 
 
 // ---- coarse-grained fields: profiles in fields.h5 (the model's field format, with
-// sigma = σ_xy(y), w = Coulomb-limit fraction(y), gdot = ∂v_x/∂y), optional 2D maps as CSV ----
+// sigma = σ_xy(y), w = Coulomb-limit fraction(y), gdot = ∂v_x/∂y), optional 2D maps of σ_xy and
+// p in stress_maps.h5 (io::Hdf5MapWriter; /x, /y cell centres, /t, /sigma_xy, /pressure) ----
 struct FieldOutput {
   double every = 0.0;  // in the run's clock (strain for shear, time for stress); 0: off
   int bins = 16;
-  int map_cells = 0;   // > 0: also stress_map_<k>.csv with map_cells × map_cells cells
+  int map_cells = 0;   // > 0: also stress maps with map_cells × map_cells cells
   std::optional<io::Hdf5FieldWriter> h5;
+  std::optional<io::Hdf5MapWriter> maps_h5;
   std::filesystem::path dir;
   double next = 0.0;
-  int maps = 0;
   io::Metadata meta;
+
+  static const std::vector<std::string>& map_quantities() {
+    static const std::vector<std::string> names{"sigma_xy", "pressure"};
+    return names;
+  }
 
   void open(const std::filesystem::path& d, const dem::Simulation& sim, const io::Attributes& attrs, double clock,
             bool resume) {
@@ -305,26 +314,34 @@ struct FieldOutput {
     } else {
       h5.emplace(dir / "fields.h5", prof.y, attrs);
     }
+    if (map_cells > 0) {
+      const auto n = static_cast<std::size_t>(map_cells);
+      if (resume && std::filesystem::exists(dir / "stress_maps.h5")) {
+        maps_h5.emplace(io::Hdf5MapWriter::reopen(dir / "stress_maps.h5", clock, n, n, map_quantities()));
+      } else {
+        const auto m = dem::stress_map(sim, map_cells, map_cells);
+        std::vector<double> x(n), y(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          x[i] = m.x0 + (static_cast<double>(i) + 0.5) * m.dx;
+          y[i] = m.y0 + (static_cast<double>(i) + 0.5) * m.dy;
+        }
+        auto map_attrs = attrs;
+        map_attrs.push_back({"maps", std::string("sigma_xy = local shear stress, pressure = local pressure "
+                                                 "(coarse-grained on map_cells x map_cells cells)")});
+        map_attrs.push_back({"map_cells", static_cast<std::int64_t>(map_cells)});
+        maps_h5.emplace(dir / "stress_maps.h5", x, y, map_quantities(), map_attrs);
+      }
+    }
     next = (std::floor(clock / every + 1e-9) + (resume ? 1.0 : 0.0)) * every;
-    maps = static_cast<int>(std::llround(next / every));
   }
   void maybe_write(const dem::Simulation& sim, double clock) {
     if (!h5 || clock + 1e-9 * every < next) return;
     const auto prof = dem::gradient_profiles(sim, bins);
     h5->append(clock, prof.sigma_xy, prof.sliding, prof.gamma_dot);
-    if (map_cells > 0) {
+    if (maps_h5) {
       const auto m = dem::stress_map(sim, map_cells, map_cells);
-      auto md = meta;
-      md.emplace_back("clock", format_value(clock));
-      io::CsvWriter csv(dir / ("stress_map_" + std::to_string(maps) + ".csv"), {"x", "y", "sigma_xy", "pressure"}, md);
-      for (int cy = 0; cy < m.ny; ++cy) {
-        for (int cx = 0; cx < m.nx; ++cx) {
-          const auto c = static_cast<std::size_t>(cy * m.nx + cx);
-          csv.write_row({m.x0 + (cx + 0.5) * m.dx, m.y0 + (cy + 0.5) * m.dy, m.sigma_xy[c], m.pressure[c]});
-        }
-      }
+      maps_h5->append(clock, {m.sigma_xy, m.pressure});
     }
-    ++maps;
     next += every;
   }
 };
@@ -440,6 +457,7 @@ int run_shear(const ShearOptions& o) {
   if (o.fields_every > 0.0 && o.common.output_dir.empty()) throw std::invalid_argument("--fields-every needs --output DIR");
   if (o.fields_every > 0.0 && o.field_bins < 2) throw std::invalid_argument("--field-bins must be >= 2");
   if (o.map_cells < 0) throw std::invalid_argument("--map-cells must be >= 0");
+  if (o.map_cells > 0 && !(o.fields_every > 0.0)) throw std::invalid_argument("--map-cells needs --fields-every");
   if (o.blocks < 2) throw std::invalid_argument("--blocks must be >= 2, got " + std::to_string(o.blocks));
   dem::ShearSettings sh;
   sh.rate = o.rate;
@@ -567,6 +585,8 @@ struct FlowCurveOptions {
   std::vector<double> sigmas;   // non-empty: stress-controlled scan (Lees-Edwards feedback)
   double feedback_time = 2.0;
   double time_per_point = 500.0;
+  bool resume = false;            // continue from DIR/checkpoint.h5 (rate scan)
+  std::size_t stop_after_points = 0;  // testing/interruption: stop (exit 130) after this many points
 };
 
 // mean and block error of the second half of v
@@ -650,17 +670,98 @@ int run_flowcurve_sigma(const FlowCurveOptions& o) {
   return 0;
 }
 
+io::Metadata flowcurve_parameters(const FlowCurveOptions& o) {
+  io::Metadata m;
+  m.emplace_back("particles", std::to_string(o.system.particles));
+  m.emplace_back("phi", format_value(o.system.phi));
+  m.emplace_back("seed", std::to_string(o.system.seed));
+  m.emplace_back("dt", format_value(o.system.dt));
+  m.emplace_back("skin", format_value(o.system.skin));
+  m.emplace_back("k", format_value(o.contact.k));
+  m.emplace_back("eta", format_value(o.contact.eta));
+  m.emplace_back("mu", format_value(o.contact.mu));
+  m.emplace_back("clip", o.contact.clip ? "1" : "0");
+  std::string rates;
+  for (double r : o.rates) rates += (rates.empty() ? "" : " ") + format_value(r);
+  m.emplace_back("rates", rates);
+  m.emplace_back("strain", format_value(o.strain));
+  m.emplace_back("transient", format_value(o.transient));
+  m.emplace_back("blocks", std::to_string(o.blocks));
+  m.emplace_back("sample_every", std::to_string(o.sample_every));
+  m.emplace_back("input", o.system.input);
+  return m;
+}
+
+// The completed points of a flow curve as one flat array for the checkpoint, 12 numbers each.
+constexpr std::size_t flow_point_width = 12;
+std::vector<double> flow_points_to_doubles(const std::vector<dem::FlowCurvePoint>& points) {
+  std::vector<double> out;
+  for (const auto& p : points) {
+    const auto& r = p.result;
+    out.insert(out.end(), {p.rate, r.sigma_xy, r.sigma_err, r.pressure, r.pressure_err, r.sigma_xy_contact,
+                           r.coordination, r.sliding_fraction, static_cast<double>(r.samples),
+                           static_cast<double>(r.steps), r.wall_seconds, r.particle_steps_per_s});
+  }
+  return out;
+}
+std::vector<dem::FlowCurvePoint> flow_points_from_doubles(const std::vector<double>& v) {
+  if (v.size() % flow_point_width != 0) throw std::runtime_error("checkpoint flow-curve points damaged");
+  std::vector<dem::FlowCurvePoint> out;
+  for (std::size_t k = 0; k < v.size(); k += flow_point_width) {
+    dem::FlowCurvePoint p;
+    p.rate = v[k];
+    auto& r = p.result;
+    r.sigma_xy = v[k + 1];
+    r.sigma_err = v[k + 2];
+    r.pressure = v[k + 3];
+    r.pressure_err = v[k + 4];
+    r.sigma_xy_contact = v[k + 5];
+    r.coordination = v[k + 6];
+    r.sliding_fraction = v[k + 7];
+    r.samples = static_cast<std::size_t>(v[k + 8]);
+    r.steps = static_cast<std::uint64_t>(v[k + 9]);
+    r.wall_seconds = v[k + 10];
+    r.particle_steps_per_s = v[k + 11];
+    out.push_back(p);
+  }
+  return out;
+}
+
 int run_flowcurve(const FlowCurveOptions& o) {
-  if (!o.sigmas.empty()) return run_flowcurve_sigma(o);
+  if (!o.sigmas.empty()) {
+    if (o.resume || o.stop_after_points > 0) {
+      throw std::invalid_argument("--resume and --stop-after are for the rate scan (--rates), not --sigmas");
+    }
+    return run_flowcurve_sigma(o);
+  }
   if (o.rates.empty()) throw std::invalid_argument("--rates needs at least one value");
   for (double r : o.rates) {
     if (r == 0.0 || !std::isfinite(r)) throw std::invalid_argument("rate " + format_value(r) + " must be finite and non-zero");
   }
   if (!(o.transient < o.strain)) throw std::invalid_argument("--transient must be below --strain");
+  if ((o.resume || o.stop_after_points > 0) && o.common.output_dir.empty()) {
+    throw std::invalid_argument("--resume and --stop-after need --output DIR");
+  }
   const auto settings = simulation_settings(o.system, o.contact);
+  const auto params = flowcurve_parameters(o);
+  std::optional<io::Checkpoint> checkpoint;
+  std::vector<dem::FlowCurvePoint> points;
+  if (o.resume) {
+    const std::filesystem::path cdir = o.common.output_dir;
+    checkpoint = io::load_checkpoint(cdir / "checkpoint.h5");
+    io::require_same_parameters(*checkpoint, params, cdir / "checkpoint.h5");
+    points = flow_points_from_doubles(need(*checkpoint, "flowcurve_points"));
+    if (points.size() > o.rates.size()) throw std::runtime_error("checkpoint has more points than --rates");
+  }
   const dem::Packing pk = build_packing(o.system);
   dem::Simulation sim(pk.particles, pk.box, settings);
   warn_time_step(pk.particles, settings);
+  if (checkpoint) {
+    dem::Snapshot snap;
+    dem::ShearSamples unused;
+    from_checkpoint(*checkpoint, snap, unused);
+    sim.restore(snap);
+  }
   std::filesystem::path dir;
   if (!o.common.output_dir.empty()) dir = prepare_output_dir(o.common.output_dir);
   dem::ShearSettings sh;
@@ -669,7 +770,27 @@ int run_flowcurve(const FlowCurveOptions& o) {
   sh.blocks = o.blocks;
   sh.sample_every = o.sample_every;
   auto bar = progress_bar(o.common.json, 1.0);
-  const auto points = dem::run_flow_curve(sim, o.rates, sh, [&](double f) { bar->update(f); });
+  // the scan of dem::run_flow_curve (each rate continues from the previous state), with an
+  // atomic checkpoint (state + completed points) after every point when there is an output dir
+  bool stopped = false;
+  const std::size_t n = o.rates.size();
+  for (std::size_t k = points.size(); k < n; ++k) {
+    dem::ShearSettings s = sh;
+    s.rate = o.rates[k];
+    dem::ShearHooks hooks;
+    hooks.on_progress = [&](double f) { bar->update((static_cast<double>(k) + f) / static_cast<double>(n)); };
+    points.push_back({o.rates[k], dem::run_shear(sim, s, hooks)});
+    if (!dir.empty()) {
+      auto c = to_checkpoint(sim.snapshot(), dem::ShearSamples{}, params);
+      c.arrays.emplace_back("flowcurve_points", flow_points_to_doubles(points));
+      c.run.push_back({"points_done", static_cast<std::int64_t>(points.size())});
+      io::save_checkpoint(dir / "checkpoint.h5", c);
+    }
+    if (o.stop_after_points > 0 && points.size() >= o.stop_after_points && points.size() < n) {
+      stopped = true;
+      break;
+    }
+  }
   bar->finish();
   nlohmann::json j;
   j["particles"] = sim.particles().size();
@@ -680,6 +801,9 @@ int run_flowcurve(const FlowCurveOptions& o) {
     row["rate"] = p.rate;
     j["points"].push_back(row);
   }
+  j["state_hash"] = state_hash(sim.particles());
+  j["stopped"] = stopped;
+  j["resumed"] = checkpoint.has_value();
   if (!dir.empty()) {
     auto meta = run_metadata("flowcurve", o.system, o.contact);
     meta.emplace_back("strain_per_rate", format_value(o.strain));
@@ -700,8 +824,12 @@ int run_flowcurve(const FlowCurveOptions& o) {
       std::printf("%12.4g %14.6g %12.2g %12.6g %8.4f %8.4f\n", p.rate, p.result.sigma_xy, p.result.sigma_err,
                   p.result.pressure, p.result.coordination, p.result.sliding_fraction);
     }
+    if (stopped) {
+      std::printf("stopped after %zu of %zu points; checkpoint in %s (continue with --resume)\n", points.size(), n,
+                  dir.c_str());
+    }
   }
-  return 0;
+  return stopped ? 130 : 0;
 }
 
 // ---- dem stress ------------------------------------------------------------------------------
@@ -821,6 +949,7 @@ int run_stress(const StressOptions& o) {
   }
   if (o.fields_every > 0.0 && o.field_bins < 2) throw std::invalid_argument("--field-bins must be >= 2");
   if (o.map_cells < 0) throw std::invalid_argument("--map-cells must be >= 0");
+  if (o.map_cells > 0 && !(o.fields_every > 0.0)) throw std::invalid_argument("--map-cells needs --fields-every");
   const auto settings = simulation_settings(o.system, o.contact);
   const auto params = stress_parameters(o);
   std::optional<io::Checkpoint> checkpoint;
@@ -1193,7 +1322,7 @@ void register_dem(CLI::App& app, Registry& registry) {
     sub->add_option("--fields-every", o->fields_every, "Write y-profiles to DIR/fields.h5 every this much strain")
         ->check(Finite)->capture_default_str();
     sub->add_option("--field-bins", o->field_bins, "Bins across y for the profiles")->capture_default_str();
-    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
+    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) to DIR/stress_maps.h5 at the --fields-every times")
         ->capture_default_str();
     registry.push_back({sub, [o] { return run_shear(*o); }});
   }
@@ -1213,6 +1342,9 @@ void register_dem(CLI::App& app, Registry& registry) {
         ->check(Finite)->capture_default_str();
     sub->add_option("--time-per-point", o->time_per_point, "Stress scan: simulated time per stress (second half averaged)")
         ->check(Finite)->capture_default_str();
+    sub->add_flag("--resume", o->resume,
+                  "Continue from DIR/checkpoint.h5 (written after every point with --output; bit-for-bit)");
+    sub->add_option("--stop-after", o->stop_after_points, "Stop with a checkpoint after this many points (exit 130)");
     registry.push_back({sub, [o] { return run_flowcurve(*o); }});
   }
   {
@@ -1237,7 +1369,7 @@ void register_dem(CLI::App& app, Registry& registry) {
         ->check(Finite)->capture_default_str();
     sub->add_option("--initial-rate", o->initial_rate, "Feedback mode: starting shear rate")->check(Finite)->capture_default_str();
     sub->add_option("--field-bins", o->field_bins, "Bins across the gap for the profiles")->capture_default_str();
-    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) as stress_map_<k>.csv")
+    sub->add_option("--map-cells", o->map_cells, "Also write 2D stress maps (N x N cells) to DIR/stress_maps.h5 at the --fields-every times")
         ->capture_default_str();
     registry.push_back({sub, [o] { return run_stress(*o); }});
   }

@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
 """Figures of `rheochaos dem ...` output directories.
 
-  dem_plots.py map DIR/stress_map_<k>.csv [OUT.png]   local shear stress, like the paper's Video 1
+  dem_plots.py map DIR|DIR/stress_maps.h5 [K] [OUT.png]  frame K (default: the last) of the local
+                                                       shear stress maps, like the paper's Video 1
+                                                       -> DIR/stress_map_<K>.png
   dem_plots.py flowcurve DIR                           DIR/flowcurve.csv -> DIR/flowcurve.png
   dem_plots.py series DIR                              DIR/time_series.csv -> DIR/gamma_dot.png
 
-Reads only the CSV files (metadata lines start with '#').
+Reads the CSV files (metadata lines start with '#') and, for maps, stress_maps.h5 with h5py
+(format in notes/io-formats.md: /x, /y cell centres, /t, /sigma_xy and /pressure as t x y x x).
 """
 import sys
 from pathlib import Path
@@ -22,21 +25,39 @@ def read_csv(path):
     return np.genfromtxt(lines, delimiter=",", names=True, dtype=float, encoding="utf-8")
 
 
-def stress_map(path, out=None):
-    d = read_csv(path)
-    xs, ys = np.unique(d["x"]), np.unique(d["y"])
-    field = d["sigma_xy"].reshape(len(ys), len(xs))
-    fig, ax = plt.subplots(figsize=(5, 5 * (ys[-1] - ys[0] + 1e-9) / (xs[-1] - xs[0] + 1e-9)))
+def stress_map(path, frame=-1, out=None, quantity="sigma_xy"):
+    import h5py
+
+    path = Path(path)
+    if path.is_dir():
+        path = path / "stress_maps.h5"
+    with h5py.File(path, "r") as f:
+        t = f["t"][:]
+        if len(t) == 0:
+            raise SystemExit(f"{path}: no complete map yet")
+        k = int(frame) % len(t)
+        xs, ys = f["x"][:], f["y"][:]
+        field = f[quantity][k]  # ny x nx
+        attrs = dict(f.attrs)
     dx = xs[1] - xs[0] if len(xs) > 1 else 1.0
     dy = ys[1] - ys[0] if len(ys) > 1 else 1.0
     extent = (xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2)
-    im = ax.imshow(field, origin="lower", extent=extent, cmap="inferno", aspect="equal")
-    fig.colorbar(im, ax=ax, label=r"local $\sigma_{xy}$")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    out = Path(out) if out else Path(path).with_suffix(".png")
+    aspect = (extent[3] - extent[2]) / (extent[1] - extent[0])
+    fig, ax = plt.subplots(figsize=(5.6, 4.6 * aspect + 0.4))
+    im = ax.imshow(field, origin="lower", extent=extent, cmap="inferno", aspect="equal", interpolation="nearest")
+    label = {"sigma_xy": r"local shear stress $\sigma_{xy}$", "pressure": r"local pressure $p$"}.get(quantity, quantity)
+    fig.colorbar(im, ax=ax, label=label, shrink=0.9)
+    ax.set_xlabel("x (flow direction)")
+    ax.set_ylabel("y (gradient direction)")
+    clock = "strain" if "strain" in str(attrs.get("time_axis", "")) else "t"
+    title = str(attrs.get("command", "dem"))
+    if "phi" in attrs:
+        title += f", $\\phi$ = {attrs['phi']}"
+    ax.set_title(f"{title}: {clock} = {t[k]:.4g} (frame {k})", fontsize=9)
+    out = Path(out) if out else path.parent / f"stress_map_{k}.png"
     fig.tight_layout()
     fig.savefig(out, dpi=150)
+    plt.close(fig)
     return out
 
 
@@ -72,7 +93,8 @@ if __name__ == "__main__":
         sys.exit(2)
     kind, arg = sys.argv[1], sys.argv[2]
     if kind == "map":
-        print(stress_map(arg, sys.argv[3] if len(sys.argv) > 3 else None))
+        frame = int(sys.argv[3]) if len(sys.argv) > 3 else -1
+        print(stress_map(arg, frame, sys.argv[4] if len(sys.argv) > 4 else None))
     elif kind == "flowcurve":
         print(flowcurve(arg))
     else:

@@ -2,12 +2,16 @@
 // (exit 2, nothing written), and the LAMMPS bridge against Debian's lmp on the same packing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <utility>
 
+#include "rheochaos/io/hdf5_field_writer.hpp"
+#include "rheochaos/io/hdf5_map_writer.hpp"
 #include "run_process.hpp"
 
 namespace {
@@ -122,7 +126,8 @@ TEST(DemCli, StressControlWritesTheSharedTimeSeries) {
 
 TEST(DemCli, ResumedStressRunIsBitForBitTheUninterruptedOne) {
   const auto dir = temp_dir("dem-stress-resume");
-  const std::string common = "dem stress --particles 300 --sigma 0.02 --t-end 20 --seed 2 --threads 1 --fields-every 5";
+  const std::string common =
+      "dem stress --particles 300 --sigma 0.02 --t-end 20 --seed 2 --threads 1 --fields-every 5 --map-cells 6";
   const auto full = run_json(common + " --output " + (dir / "a").string());
   const auto stopped = run_json(common + " --output " + (dir / "b").string() + " --stop-after 8", 130);
   ASSERT_TRUE(stopped.value("stopped", false));
@@ -139,6 +144,64 @@ TEST(DemCli, ResumedStressRunIsBitForBitTheUninterruptedOne) {
     return out;
   };
   EXPECT_EQ(rows(dir / "a" / "time_series.csv"), rows(dir / "b" / "time_series.csv"));
+  // the stress maps were reopened at the checkpoint: same times and values as the uninterrupted run
+  const auto maps_a = rheochaos::io::read_map_file(dir / "a" / "stress_maps.h5");
+  const auto maps_b = rheochaos::io::read_map_file(dir / "b" / "stress_maps.h5");
+  ASSERT_EQ(maps_a.t.size(), 5u);  // t = 0, 5, ..., 20 (up to the rounding of the accumulated time)
+  for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(maps_a.t[k], 5.0 * static_cast<double>(k), 1e-9);
+  EXPECT_EQ(maps_a.t, maps_b.t);
+  ASSERT_EQ(maps_a.quantities.size(), maps_b.quantities.size());
+  for (std::size_t q = 0; q < maps_a.quantities.size(); ++q) {
+    EXPECT_EQ(maps_a.quantities[q], maps_b.quantities[q]) << maps_a.quantities[q].first;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DemCli, StressMapsGoToHdf5AtTheFieldTimes) {
+  const auto dir = temp_dir("dem-maps");
+  const auto out = dir / "m";
+  run_json("dem shear --particles 300 --phi 0.8 --rate 0.02 --strain 0.4 --transient 0.1 --seed 3 --threads 1 "
+           "--fields-every 0.1 --field-bins 8 --map-cells 7 --output " + out.string());
+  ASSERT_TRUE(std::filesystem::exists(out / "stress_maps.h5"));
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(entry.path().extension() == ".csv" && entry.path().filename().string().rfind("stress_map_", 0) == 0,
+              false) << entry.path();
+  }
+  const auto maps = rheochaos::io::read_map_file(out / "stress_maps.h5");
+  const auto fields = rheochaos::io::read_field_file(out / "fields.h5");
+  ASSERT_EQ(maps.nx(), 7u);
+  ASSERT_EQ(maps.ny(), 7u);
+  ASSERT_GE(maps.maps(), 4u);
+  EXPECT_EQ(maps.t, fields.t);  // one map per profile row, at the same strains
+  const auto* sigma = maps.quantity("sigma_xy");
+  const auto* pressure = maps.quantity("pressure");
+  ASSERT_TRUE(sigma && pressure);
+  // cell centres span the box; the last map's mean pressure is that of a compressed packing
+  EXPECT_GT(maps.x.front(), 0.0);
+  EXPECT_LT(maps.x.front(), maps.x.back());
+  double mean_p = 0.0, abs_s = 0.0;
+  const std::size_t cells = 49, last = maps.maps() - 1;
+  for (std::size_t c = 0; c < cells; ++c) {
+    mean_p += (*pressure)[last * cells + c] / static_cast<double>(cells);
+    abs_s += std::fabs((*sigma)[last * cells + c]);
+    ASSERT_TRUE(std::isfinite((*sigma)[last * cells + c]));
+  }
+  EXPECT_GT(mean_p, 0.0);
+  EXPECT_GT(abs_s, 0.0);
+  const auto format = rheochaos::io::find_attribute(maps.attributes, "command");
+  ASSERT_TRUE(format.has_value());
+  EXPECT_EQ(rheochaos::io::to_text(*format), "dem shear");
+  // the plotting script draws a frame of it (skipped without h5py/matplotlib)
+  if (run_shell("/usr/bin/python3 -c 'import h5py, matplotlib'").exit_code == 0) {
+    const auto plot = run_shell("/usr/bin/python3 " + std::string(RHEOCHAOS_SOURCE_DIR) +
+                                "/python/rheochaos_plot/dem_plots.py map " + out.string() + " 1");
+    EXPECT_EQ(plot.exit_code, 0) << plot.err;
+    EXPECT_TRUE(std::filesystem::exists(out / "stress_map_1.png")) << plot.out << plot.err;
+  }
+  // --map-cells without field times is refused
+  const auto r = run_shell(cli + " dem shear --particles 300 --map-cells 7 --output " + (dir / "bad").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
   std::filesystem::remove_all(dir);
 }
 
@@ -159,6 +222,54 @@ TEST(DemCli, FlowCurvesByRateAndByStress) {
     EXPECT_NEAR(p["sigma_xy"].get<double>(), p["sigma_target"].get<double>(), 0.15 * p["sigma_target"].get<double>());
   }
   EXPECT_GT(stress["points"][1]["rate"].get<double>(), stress["points"][0]["rate"].get<double>());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DemCli, ResumedFlowCurveIsBitForBitTheUninterruptedOne) {
+  const auto dir = temp_dir("dem-flowcurve-resume");
+  const std::string common = "dem flowcurve --particles 200 --phi 0.8 --rates 0.02 0.05 0.1 --strain 0.3 "
+                             "--transient 0.1 --blocks 4 --sample-every 5 --seed 4 --threads 1";
+  const auto a = (dir / "a").string(), b = (dir / "b").string();
+  const auto full = run_json(common + " --output " + a);
+  ASSERT_EQ(full["points"].size(), 3u);
+  const auto first = run_json(common + " --output " + b + " --stop-after 1", 130);
+  ASSERT_TRUE(first.value("stopped", false));
+  ASSERT_EQ(first["points"].size(), 1u);
+  ASSERT_TRUE(std::filesystem::exists(dir / "b" / "checkpoint.h5"));
+  const auto second = run_json(common + " --output " + b + " --resume --stop-after 2", 130);  // resumed twice
+  ASSERT_EQ(second["points"].size(), 2u);
+  const auto resumed = run_json(common + " --output " + b + " --resume");
+  ASSERT_TRUE(resumed.value("resumed", false));
+  EXPECT_FALSE(resumed.value("stopped", true));
+  EXPECT_EQ(full["state_hash"], resumed["state_hash"]);
+  ASSERT_EQ(resumed["points"].size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    for (const char* key : {"rate", "sigma_xy", "sigma_err", "pressure", "pressure_err", "sigma_xy_contact",
+                            "coordination", "sliding_fraction", "samples", "steps"}) {
+      EXPECT_EQ(full["points"][k][key], resumed["points"][k][key]) << "point " << k << " " << key;
+    }
+  }
+  const auto rows = [](const std::filesystem::path& p) {
+    std::string out, line;
+    std::istringstream in(rheochaos::testing::slurp(p));
+    while (std::getline(in, line)) {
+      if (!line.empty() && line[0] != '#') out += line + "\n";
+    }
+    return out;
+  };
+  const auto rows_a = rows(dir / "a" / "flowcurve.csv");
+  EXPECT_EQ(std::count(rows_a.begin(), rows_a.end(), '\n'), 4);  // header + 3 points
+  EXPECT_EQ(rows_a, rows(dir / "b" / "flowcurve.csv"));
+  // a different run refuses the checkpoint, naming the parameter
+  for (const auto& [changed, name] : {std::pair<std::string, std::string>{"--strain 0.3", "strain"},
+                                      {"--rates 0.02 0.05 0.1", "rates"}}) {
+    std::string args = common;
+    args.replace(args.find(changed), changed.size(), name == "strain" ? "--strain 0.4" : "--rates 0.02 0.06 0.1");
+    const auto other = run_shell(cli + " " + args + " --output " + b + " --resume");
+    EXPECT_EQ(other.exit_code, 2) << other.err;
+    EXPECT_NE(other.err.find(name + " = "), std::string::npos) << other.err;
+    EXPECT_EQ(other.err_lines(), 1) << other.err;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -135,18 +135,24 @@ void warn_time_step(const dem::Particles& p, const dem::SimulationSettings& s) {
   }
 }
 
+// The system and contact law: the parameters every DEM run records and every checkpoint
+// fingerprints.
+io::Metadata system_parameters(const SystemOptions& o, const ContactOptions& c) {
+  return {{"particles", std::to_string(o.particles)},
+          {"phi", format_value(o.phi)},
+          {"seed", std::to_string(o.seed)},
+          {"dt", format_value(o.dt)},
+          {"skin", format_value(o.skin)},
+          {"k", format_value(c.k)},
+          {"eta", format_value(c.eta)},
+          {"mu", format_value(c.mu)},
+          {"clip", c.clip ? "1" : "0"}};
+}
+
 io::Metadata run_metadata(const std::string& command, const SystemOptions& o, const ContactOptions& c) {
   auto meta = io::provenance();
   meta.emplace_back("command", "dem " + command);
-  meta.emplace_back("particles", std::to_string(o.particles));
-  meta.emplace_back("phi", format_value(o.phi));
-  meta.emplace_back("seed", std::to_string(o.seed));
-  meta.emplace_back("dt", format_value(o.dt));
-  meta.emplace_back("skin", format_value(o.skin));
-  meta.emplace_back("k", format_value(c.k));
-  meta.emplace_back("eta", format_value(c.eta));
-  meta.emplace_back("mu", format_value(c.mu));
-  meta.emplace_back("clip_attractive", c.clip ? "true" : "false");
+  for (auto& entry : system_parameters(o, c)) meta.push_back(std::move(entry));
   if (!o.input.empty()) meta.emplace_back("input", o.input);
   return meta;
 }
@@ -412,16 +418,7 @@ struct ShearOptions {
 };
 
 io::Metadata shear_parameters(const ShearOptions& o) {
-  io::Metadata m;
-  m.emplace_back("particles", std::to_string(o.system.particles));
-  m.emplace_back("phi", format_value(o.system.phi));
-  m.emplace_back("seed", std::to_string(o.system.seed));
-  m.emplace_back("dt", format_value(o.system.dt));
-  m.emplace_back("skin", format_value(o.system.skin));
-  m.emplace_back("k", format_value(o.contact.k));
-  m.emplace_back("eta", format_value(o.contact.eta));
-  m.emplace_back("mu", format_value(o.contact.mu));
-  m.emplace_back("clip", o.contact.clip ? "1" : "0");
+  io::Metadata m = system_parameters(o.system, o.contact);
   m.emplace_back("rate", format_value(o.rate));
   m.emplace_back("strain", format_value(o.strain));
   m.emplace_back("transient", format_value(o.transient));
@@ -671,16 +668,7 @@ int run_flowcurve_sigma(const FlowCurveOptions& o) {
 }
 
 io::Metadata flowcurve_parameters(const FlowCurveOptions& o) {
-  io::Metadata m;
-  m.emplace_back("particles", std::to_string(o.system.particles));
-  m.emplace_back("phi", format_value(o.system.phi));
-  m.emplace_back("seed", std::to_string(o.system.seed));
-  m.emplace_back("dt", format_value(o.system.dt));
-  m.emplace_back("skin", format_value(o.system.skin));
-  m.emplace_back("k", format_value(o.contact.k));
-  m.emplace_back("eta", format_value(o.contact.eta));
-  m.emplace_back("mu", format_value(o.contact.mu));
-  m.emplace_back("clip", o.contact.clip ? "1" : "0");
+  io::Metadata m = system_parameters(o.system, o.contact);
   std::string rates;
   for (double r : o.rates) rates += (rates.empty() ? "" : " ") + format_value(r);
   m.emplace_back("rates", rates);
@@ -914,16 +902,7 @@ int run_stress_feedback_mode(const StressOptions& o) {
 }
 
 io::Metadata stress_parameters(const StressOptions& o) {
-  io::Metadata m;
-  m.emplace_back("particles", std::to_string(o.system.particles));
-  m.emplace_back("phi", format_value(o.system.phi));
-  m.emplace_back("seed", std::to_string(o.system.seed));
-  m.emplace_back("dt", format_value(o.system.dt));
-  m.emplace_back("skin", format_value(o.system.skin));
-  m.emplace_back("k", format_value(o.contact.k));
-  m.emplace_back("eta", format_value(o.contact.eta));
-  m.emplace_back("mu", format_value(o.contact.mu));
-  m.emplace_back("clip", o.contact.clip ? "1" : "0");
+  io::Metadata m = system_parameters(o.system, o.contact);
   m.emplace_back("sigma", format_value(o.sigma));
   m.emplace_back("layer", format_value(o.layer));
   m.emplace_back("wall_mass", format_value(o.wall_mass));

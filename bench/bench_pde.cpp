@@ -18,40 +18,40 @@ namespace {
 
 using namespace rheochaos;
 
-pde::RunSettings paper_run(double sigma0, double length, int points, double t_end) {
-  pde::RunSettings run;
-  run.phi = 0.7975;
-  run.model.Gamma = 1e-3;
-  run.model.relaxation_rate = model::RelaxationRate::absolute;  // as measured in notes/pde-benchmark.md
-  run.sigma0 = sigma0;
-  run.length = length;
-  run.points = points;
-  run.t_end = t_end;
-  run.output_interval = 1.0;
-  run.scheme = pde::Scheme::fd2;
+pde::Run paper_run(double sigma0, double length, int points, double t_end) {
+  pde::Run run;
+  run.problem.phi = 0.7975;
+  run.problem.model.Gamma = 1e-3;
+  run.problem.model.relaxation_rate = model::RelaxationRate::absolute;  // as measured in notes/pde-benchmark.md
+  run.problem.drive = base::Drive::constant(sigma0);
+  run.grid.length = length;
+  run.grid.points = points;
+  run.output.t_end = t_end;
+  run.output.interval = 1.0;
+  run.grid.scheme = pde::Scheme::fd2;
   run.solver.rtol = 1e-6;
   run.solver.atol = 1e-9;
-  run.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
+  run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
   return run;
 }
 
-void report(benchmark::State& state, const pde::RunSummary& summary) {
-  state.counters["steps"] = static_cast<double>(summary.steps);
-  state.counters["rhs_evals"] = static_cast<double>(summary.rhs_evals);
-  state.counters["jac_evals"] = static_cast<double>(summary.jac_evals);
-  state.counters["mean_gdot"] = summary.mean_gdot;
-  state.counters["std_gdot"] = summary.std_gdot;
+void report(benchmark::State& state, const pde::RunOutcome& summary) {
+  state.counters["steps"] = static_cast<double>(summary.stats.steps);
+  state.counters["rhs_evals"] = static_cast<double>(summary.stats.rhs_evals);
+  state.counters["jac_evals"] = static_cast<double>(summary.stats.jac_evals);
+  state.counters["mean_gdot"] = summary.statistics.mean_gdot;
+  state.counters["std_gdot"] = summary.statistics.std_gdot;
   // Seconds per step (the benchmark's time is per iteration, one run each).
   state.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(summary.steps) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+      benchmark::Counter(static_cast<double>(summary.stats.steps) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
                                                                         benchmark::Counter::kInvert);
 }
 
-void run_case(benchmark::State& state, pde::RunSettings run) {
-  pde::RunSummary summary;
+void run_case(benchmark::State& state, pde::Run run) {
+  pde::RunOutcome summary;
   for (auto _ : state) {
     summary = pde::integrate(run);
-    benchmark::DoNotOptimize(summary.mean_gdot);
+    benchmark::DoNotOptimize(summary.statistics.mean_gdot);
   }
   report(state, summary);
 }
@@ -75,11 +75,11 @@ void BM_PdeL10Paper(benchmark::State& s) {
 void BM_PdeStepCost(benchmark::State& s) {
   const auto scheme = static_cast<pde::Scheme>(s.range(0));
   auto run = paper_run(0.1773, 10, static_cast<int>(s.range(1)), 1.0);
-  run.scheme = scheme;
+  run.grid.scheme = scheme;
   run.solver.kernels = s.range(2) == 0 ? ode::Kernels::optimised : ode::Kernels::sundials;
   if (scheme == pde::Scheme::spectral) {
-    run.bc = model::BoundaryCondition::periodic_rate;
-    run.rate = 0.05;
+    run.problem.bc = model::BoundaryCondition::periodic_rate;
+    run.problem.rate = 0.05;
     run.solver.linear_solver = pde::LinearSolverKind::gmres;
   }
   s.SetLabel(std::string(pde::to_string(scheme)) + " " + std::string(ode::to_string(run.solver.kernels)));

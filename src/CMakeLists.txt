@@ -6,8 +6,8 @@
 #   model, numerics, ode, stability ← pde
 #   numerics, stability ← analysis   (time series: spectra, peaks, sampling)
 #   base ← io          base, numerics ← dem          (apart from the model)
-#   dem, io ← recording
-#   stability, analysis ← reports   (JSON forms of results, for the CLI and Python)
+#   dem, pde, io ← recording
+#   stability, analysis, recording ← reports  (JSON forms of results, for the CLI and Python)
 #
 # The umbrella target rheochaos::rheochaos links all of them.
 add_subdirectory(base)

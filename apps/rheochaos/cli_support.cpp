@@ -1,5 +1,6 @@
 #include "cli_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -109,6 +110,50 @@ void apply_config_file(CLI::App& app) {
       option->run_callback();
     } catch (const CLI::ParseError& e) {
       throw CLI::ConversionError(path + ": key '" + item.name + "': " + e.what());
+    }
+  }
+}
+
+std::string given_options(const CLI::App& app, const std::vector<std::string>& excluded) {
+  toml::table table;
+  for (const CLI::Option* option : app.get_options()) {
+    const std::string name = option->get_single_name();
+    if (option->count() == 0 || name.empty() || name == "help" || name == "config") continue;
+    if (std::find(excluded.begin(), excluded.end(), name) != excluded.end()) continue;
+    toml::array inputs;  // as given, whatever the option's type: re-applied as if typed again
+    const auto& results = option->results();
+    if (option->get_expected_max() > 1) {
+      for (const auto& r : results) inputs.push_back(r);
+    } else if (!results.empty()) {
+      inputs.push_back(results.back());
+    }
+    table.insert(name, std::move(inputs));
+  }
+  std::ostringstream out;
+  out << table;
+  return out.str();
+}
+
+void apply_given_options(CLI::App& app, const std::string& toml_text, const std::string& source) {
+  toml::table table;
+  try {
+    table = toml::parse(toml_text);
+  } catch (const toml::parse_error& error) {
+    throw std::invalid_argument(source + ": malformed: " + std::string(error.description()));
+  }
+  for (auto&& [key, node] : table) {
+    const std::string name(key.str());
+    CLI::Option* option = app.get_option_no_throw("--" + name);
+    const auto* array = node.as_array();
+    if (option == nullptr || array == nullptr) throw std::invalid_argument(source + ": unknown option '" + name + "'");
+    if (option->count() > 0) continue;  // given now
+    std::vector<std::string> inputs;
+    for (const auto& element : *array) inputs.push_back(element.value_or(std::string()));
+    try {
+      option->add_result(inputs);
+      option->run_callback();
+    } catch (const CLI::ParseError& e) {
+      throw std::invalid_argument(source + ": --" + name + ": " + e.what());
     }
   }
 }

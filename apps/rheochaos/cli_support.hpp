@@ -41,6 +41,13 @@ class TomlConfig final : public CLI::Config {
 // the top-level app, hence this.)
 void apply_config_file(CLI::App& app);
 
+// The options of a parsed subcommand that were given (command line or config file), except
+// `excluded` (long names without dashes), as TOML text: stored with a run so that a resume takes
+// them back with apply_given_options (which, like a config file, sets only options not given
+// now; std::invalid_argument naming `source` if the text does not fit the command).
+[[nodiscard]] std::string given_options(const CLI::App& app, const std::vector<std::string>& excluded);
+void apply_given_options(CLI::App& app, const std::string& toml_text, const std::string& source);
+
 // Adds --config FILE, --json and --output DIR to a subcommand.
 struct CommonOptions {
   std::string config_file;

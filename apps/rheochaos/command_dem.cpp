@@ -54,7 +54,7 @@ struct RunOptions {
   dem::OutputSchedule output;
   double stop_after = 0.0;
   int field_bins = 16, map_cells = 0, blocks = 10;
-  bool resume = false;
+  bool resume = false, force = false;
 };
 
 void add_contact_options(CLI::App& sub, SystemOptions& o, bool with_mu = true) {
@@ -84,6 +84,7 @@ void add_run_options(CLI::App& sub, RunOptions& o, const std::string& clock, boo
   option(sub, "--sample-every", o.output.sample_every, "Steps between samples (time-series rows)");
   option(sub, "--blocks", o.blocks, "Blocks for the error bars");
   sub.add_flag("--resume", o.resume, "Continue the run in --output DIR from its checkpoint (bit-for-bit)");
+  sub.add_flag("--force", o.force, "Start over in an --output DIR that already holds a run");
   const std::string unit = single_run ? clock : "points";
   sub.add_option("--stop-after", o.stop_after, "Testing: stop as on SIGINT after this many " + unit)->check(Finite);
   if (!single_run) return;
@@ -153,6 +154,7 @@ template <class P, class RunFn>
 int run_protocol(const RunOptions& o, dem::Run<P> run, const std::string& command, double clock_per_step,
                  double length, RunFn run_fn) {
   rec::DemOutputSettings out{o.common.output_dir, o.resume, o.field_bins, o.map_cells, {{"command", "dem " + command}}};
+  out.force = o.force;
   if (!o.system.input.empty()) out.metadata.emplace_back("input", o.system.input);
   rec::DemRecorder recorder(run, out);
   run.resume = recorder.resume_state();

@@ -255,35 +255,18 @@ class OdeSolver final : public detail::Solver {
 
 }  // namespace
 
-std::string_view to_string(LinearSolverKind kind) {
-  switch (kind) {
-    case LinearSolverKind::automatic: return "auto";
-    case LinearSolverKind::band: return "band";
-    case LinearSolverKind::dense: return "dense";
-    case LinearSolverKind::gmres: return "gmres";
-  }
-  return "auto";
-}
-
-LinearSolverKind parse_linear_solver(std::string_view name) {
-  for (auto k : {LinearSolverKind::automatic, LinearSolverKind::band, LinearSolverKind::dense, LinearSolverKind::gmres})
-    if (name == to_string(k)) return k;
-  throw std::invalid_argument("linear solver '" + std::string(name) + "' is not one of auto, band, dense, gmres");
-}
-
 namespace detail {
 
-void validate_linear_solver(const RunSettings& run) {
+void validate_linear_solver(const Run& run) {
   const SolverSettings& s = run.solver;
-  if (s.krylov_dimension < 1) bad("krylov dimension = " + std::to_string(s.krylov_dimension) + " must be >= 1");
-  base::require_positive("krylov tolerance factor", s.krylov_tolerance_factor);
-  const auto grid = make_discretisation(run.scheme, run.bc, run.length, intervals_for_points(run.bc, run.points),
-                                        run.plate_mass);
-  long unknowns = grid->node_count() + (run.bc == model::BoundaryCondition::massive_plate ? 1 : 0);
+  const Scheme scheme = run.grid.scheme;
+  const model::BoundaryCondition bc = run.problem.bc;
+  const auto grid = run.grid.make_grid(bc, run.problem.plate_mass);
+  long unknowns = grid->node_count() + (bc == model::BoundaryCondition::massive_plate ? 1 : 0);
   for (int j = 0; j < grid->node_count(); ++j) unknowns += grid->kind(j) == NodeKind::unknown;
-  switch (resolved(s.linear_solver, run.scheme)) {
+  switch (resolved(s.linear_solver, scheme)) {
     case LinearSolverKind::band:
-      if (run.scheme == Scheme::spectral) {
+      if (scheme == Scheme::spectral) {
         bad("linear solver = band: the spectral scheme's Jacobian is dense, not banded; use dense or gmres");
       }
       break;
@@ -294,14 +277,14 @@ void validate_linear_solver(const RunSettings& run) {
         bad("linear solver = dense with " + std::to_string(unknowns) + " unknowns needs a " +
             base::format_value(megabytes) + " MB Newton matrix and O(n^3) work per factorisation (at most " +
             std::to_string(max_dense) + " unknowns); use " +
-            (run.scheme == Scheme::spectral ? "gmres or fewer points" : "band or gmres"));
+            (scheme == Scheme::spectral ? "gmres or fewer points" : "band or gmres"));
       }
       break;
     }
     case LinearSolverKind::gmres:
-      if (run.scheme == Scheme::spectral && run.bc != model::BoundaryCondition::periodic_rate) {
+      if (scheme == Scheme::spectral && bc != model::BoundaryCondition::periodic_rate) {
         bad("linear solver = gmres is preconditioned by the fd2 Jacobian of the same nodes, and the Chebyshev "
-            "nodes of the spectral scheme (bc " + std::string(model::to_string(run.bc)) +
+            "nodes of the spectral scheme (bc " + std::string(model::to_string(bc)) +
             ") have none: use dense");
       }
       break;

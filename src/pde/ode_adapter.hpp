@@ -25,8 +25,8 @@ class Solver {
 };
 
 // Throws std::invalid_argument naming the option and an alternative if the linear solver of
-// run.solver cannot work with run's scheme and grid (part of RunSettings::validate).
-void validate_linear_solver(const RunSettings& run);
+// run.solver cannot work with run's scheme and grid (part of Run::validate).
+void validate_linear_solver(const Run& run);
 
 // root_nodes: nodes whose σ is monitored for a downward zero crossing (empty: no root finding).
 std::unique_ptr<Solver> make_solver(const SemiDiscreteSystem& system, const SolverSettings& settings,

@@ -19,6 +19,21 @@ void save_dem_checkpoint(const std::filesystem::path& path, const dem::RunState&
   io::save_checkpoint(path, c);
 }
 
+dem::RunState dem_state(const io::Checkpoint& c, const std::filesystem::path& path) {
+  dem::CheckpointRecord record;
+  record.arrays = c.arrays;
+  for (const auto& attribute : c.run) {
+    if (std::holds_alternative<std::string>(attribute.value)) {
+      record.texts.emplace_back(attribute.name, std::get<std::string>(attribute.value));
+    }
+  }
+  try {
+    return dem::from_checkpoint_record(record);
+  } catch (const dem::CheckpointLayoutError& e) {
+    throw std::invalid_argument("cannot resume from '" + path.string() + "': " + e.what());
+  }
+}
+
 dem::RunState load_dem_checkpoint(const std::filesystem::path& path, const io::Metadata& parameters) {
   io::Checkpoint c;
   try {
@@ -26,19 +41,7 @@ dem::RunState load_dem_checkpoint(const std::filesystem::path& path, const io::M
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(std::string("cannot resume: ") + e.what());
   }
-  dem::CheckpointRecord record;
-  record.arrays = std::move(c.arrays);
-  for (const auto& attribute : c.run) {
-    if (std::holds_alternative<std::string>(attribute.value)) {
-      record.texts.emplace_back(attribute.name, std::get<std::string>(attribute.value));
-    }
-  }
-  dem::RunState state;
-  try {
-    state = dem::from_checkpoint_record(record);
-  } catch (const dem::CheckpointLayoutError& e) {
-    throw std::invalid_argument("cannot resume from '" + path.string() + "': " + e.what());
-  }
+  dem::RunState state = dem_state(c, path);
   io::require_same_parameters(c, parameters, path);
   return state;
 }

@@ -11,6 +11,8 @@
 #include "rheochaos/dem/fields.hpp"
 #include "rheochaos/io/hdf5_field_writer.hpp"
 #include "rheochaos/io/hdf5_map_writer.hpp"
+#include "rheochaos/io/numeric_attributes.hpp"
+#include "rheochaos/io/run_directory.hpp"
 #include "rheochaos/recording/dem_checkpoint_file.hpp"
 #include "rheochaos/recording/dem_time_series.hpp"
 #include "rheochaos/recording/flow_curve_file.hpp"
@@ -81,24 +83,6 @@ void add_field_parameters(io::Metadata& m, const dem::OutputSchedule& schedule, 
   m.emplace_back("map_cells", std::to_string(out.map_cells));
 }
 
-// Text values that are numbers become numeric attributes.
-io::Attributes to_attributes(const io::Metadata& meta) {
-  io::Attributes out;
-  for (const auto& [name, text] : meta) {
-    std::int64_t integer = 0;
-    double number = 0.0;
-    const char* end = text.data() + text.size();
-    if (!text.empty() && std::from_chars(text.data(), end, integer).ptr == end) {
-      out.push_back({name, integer});
-    } else if (!text.empty() && std::from_chars(text.data(), end, number).ptr == end) {
-      out.push_back({name, number});
-    } else {
-      out.push_back({name, text});
-    }
-  }
-  return out;
-}
-
 const std::vector<std::string>& map_quantities() {
   static const std::vector<std::string> names{"sigma_xy", "pressure"};
   return names;
@@ -108,6 +92,7 @@ const std::vector<std::string>& map_quantities() {
 
 void DemOutputSettings::validate() const {
   if (resume && directory.empty()) throw std::invalid_argument("resume needs an output directory");
+  if (resume && force) throw std::invalid_argument("resume and force exclude each other");
   if (field_bins < 2) throw std::invalid_argument("field bins = " + std::to_string(field_bins) + " must be >= 2");
   if (map_cells < 0) throw std::invalid_argument("map cells = " + std::to_string(map_cells) + " must be >= 0");
 }
@@ -167,6 +152,7 @@ struct DemRecorder::Impl {
   std::string gdot_source;
   SummaryContext summary;
   std::optional<dem::RunState> resume;
+  std::optional<io::RunDirectory> directory;
   std::optional<DemTimeSeriesWriter> series;
   std::optional<io::Hdf5FieldWriter> fields;
   std::optional<io::Hdf5MapWriter> maps;
@@ -197,12 +183,14 @@ struct DemRecorder::Impl {
     if (run.system.configuration) metadata.emplace_back("phi", format_value(packing_fraction(*run.system.configuration)));
     for (const auto& p : parameters) metadata.push_back(p);
     for (auto& e : extra) metadata.push_back(std::move(e));
-    if (out.resume) {
-      resume = load_dem_checkpoint(file("checkpoint.h5"), parameters);
-      if (!is_scan(protocol) && !std::filesystem::exists(file("time_series.csv"))) {
-        throw std::invalid_argument("cannot resume: '" + file("time_series.csv").string() + "' is missing");
-      }
-    }
+    const auto mode = out.resume ? io::StartMode::resume : out.force ? io::StartMode::force : io::StartMode::fresh;
+    const auto path = file("checkpoint.h5");
+    directory.emplace(out.directory, mode, parameters,
+                      std::vector<std::string>{"time_series.csv", "fields.h5", "stress_maps.h5", "flowcurve.csv",
+                                               "checkpoint.h5", "summary.json"},
+                      is_scan(protocol) ? std::vector<std::string>{} : std::vector<std::string>{"time_series.csv"},
+                      [&](const io::Checkpoint& c) { (void)dem_state(c, path); });
+    if (directory->checkpoint()) resume = dem_state(*directory->checkpoint(), path);
   }
 
   [[nodiscard]] io::Metadata file_metadata() const {
@@ -214,7 +202,7 @@ struct DemRecorder::Impl {
 
   void open_fields(const dem::Simulation& sim) {
     const auto profiles = dem::gradient_profiles(sim, out.field_bins);
-    auto attributes = to_attributes(metadata);
+    auto attributes = io::numeric_attributes(metadata);
     attributes.push_back({"time_axis", "t is the " + clock_name});
     attributes.push_back({"fields", std::string("sigma = sigma_xy(y), w = fraction of contacts at the Coulomb limit "
                                                 "(sliding fraction)(y), gdot = dv_x/dy")});
@@ -308,11 +296,7 @@ const io::Metadata& DemRecorder::parameters() const { return impl_->parameters; 
 void DemRecorder::on_start(const dem::Simulation& sim, bool) {
   auto& s = *impl_;
   if (!s.enabled()) return;
-  std::error_code error;
-  std::filesystem::create_directories(s.out.directory, error);
-  if (error || !std::filesystem::is_directory(s.out.directory)) {
-    throw std::runtime_error("cannot create output directory '" + s.out.directory.string() + "'");
-  }
+  s.directory->create();
   if (!is_scan(s.protocol)) {
     if (s.resume) {
       s.series.emplace(DemTimeSeriesWriter::resume(s.file("time_series.csv"), s.resume->simulation.time));

@@ -15,10 +15,10 @@ int main() {
   std::printf("version %s\n", build_info::version);
   std::printf("phi_c %.6f\n", packings.phi_c.value_or(-1.0));
   std::printf("k_c %.4f\n", stability::critical_wavenumber(fc, model.Gamma, 0.17));
-  pde::RunSettings run;
-  run.points = 41;
-  run.t_end = 1.0;
+  pde::Run run;
+  run.grid.points = 41;
+  run.output.t_end = 1.0;
   const auto summary = pde::integrate(run);
-  std::printf("t_end %.3f\n", summary.t_end);
+  std::printf("t_end %.3f\n", summary.t_reached);
   return 0;
 }

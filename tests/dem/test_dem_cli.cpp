@@ -578,3 +578,22 @@ TEST(DemLammps, ExportedStressControlDeckFlowsLikeOwnDem) {
   EXPECT_NEAR(lammps, ours, 0.3 * ours) << "LAMMPS " << lammps << ", own " << ours;
   std::filesystem::remove_all(dir);
 }
+
+// The DEM runs share the model's start rules (io::RunDirectory): a new run into a directory
+// that holds one is refused without touching it; --force starts over.
+TEST(DemCli, ExistingRunDirectoryNeedsResumeOrForce) {
+  const auto dir = temp_dir("dem-existing");
+  const std::string common = "dem shear --particles 200 --rate 0.02 --strain 0.1 --transient 0.05 --threads 1 --output " +
+                             dir.string();
+  (void)run_json(common + " --seed 3");
+  const auto series = rheochaos::testing::slurp(dir / "time_series.csv");
+  const auto again = run_shell(cli + " " + common + " --seed 4");
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_EQ(again.err_lines(), 1) << again.err;
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  EXPECT_EQ(rheochaos::testing::slurp(dir / "time_series.csv"), series);
+  const auto forced = run_json(common + " --seed 4 --force");
+  EXPECT_FALSE(forced["stopped"].get<bool>());
+  EXPECT_NE(rheochaos::testing::slurp(dir / "time_series.csv"), series);
+  std::filesystem::remove_all(dir);
+}

@@ -431,6 +431,14 @@ TEST(CliIntegrate, HardKillThenResumeDropsRowsAfterTheCheckpoint) {
   const auto resumed = run_shell(cli + " " + base + slow + " --output " + quoted(out) + " --resume");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_run(dir / "whole", out);  // step-limited: 1e3 rtol bound
+  // The statistics after kill and resume are those of the uninterrupted run (the old library
+  // averaged only the resumed part; the CLI recomputed them).
+  const auto a = json::parse(slurp(dir / "whole" / "summary.json"));
+  const auto b = json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(a.at("samples"), b.at("samples"));
+  const auto series = column(io::read_time_series(dir / "whole" / "time_series.csv"), &io::TimeSeriesRow::mean_gdot);
+  EXPECT_LE(std::fabs(a.at("mean_gdot").get<double>() - b.at("mean_gdot").get<double>()), allowed(series, nullptr));
+  EXPECT_LE(std::fabs(a.at("std_gdot").get<double>() - b.at("std_gdot").get<double>()), allowed(series, nullptr));
   fs::remove_all(dir);
 }
 
@@ -543,5 +551,104 @@ TEST(CliIntegrate, ResumeWithADamagedOrMissingFieldFile) {
   EXPECT_EQ(fields.t.back(), 30.0);
   EXPECT_EQ(io::find_attribute(fields.attributes, "fields_start_t"), io::AttributeValue(4.0));
   EXPECT_EQ(io::read_time_series(out / "time_series.csv").size(), 31u);
+  fs::remove_all(dir);
+}
+
+// --resume takes the run's options from its checkpoint: no other flag is needed, a later
+// --t-end extends the run (its statistics then cover the second half of the longer run, as the
+// uninterrupted longer run's do), and flags that change the run are refused all at once.
+TEST(CliIntegrate, ResumeTakesTheOptionsFromTheCheckpoint) {
+  const auto dir = temp_dir("resume-options");
+  const auto out = dir / "run";
+  ASSERT_EQ(integrate("--output " + quoted(out) + " --stop-after 12").exit_code, 130);
+  const auto series = slurp(out / "time_series.csv");
+  const auto refused = run_shell(cli + " integrate --output " + quoted(out) +
+                                 " --resume --sigma 0.16 --points 64 --rtol 1e-7 --relaxation literal");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.err_lines(), 1) << refused.err;
+  for (const char* difference : {"sigma = 0.15 there, 0.16 here", "points = 48 there, 64 here",
+                                 "rtol = 1e-08 there, 1e-07 here", "relaxation = absolute there, literal here"}) {
+    EXPECT_NE(refused.err.find(difference), std::string::npos) << refused.err;
+  }
+  EXPECT_EQ(slurp(out / "time_series.csv"), series);
+
+  const auto resumed = run_shell(cli + " integrate --output " + quoted(out) + " --resume --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto j = json::parse(resumed.out);
+  EXPECT_EQ(j.at("resumed_from").get<double>(), 11.0);
+  EXPECT_EQ(j.at("t_end").get<double>(), 30.0) << "the stored --t-end";
+  EXPECT_EQ(j.at("sigma").get<double>(), 0.15);
+  EXPECT_EQ(count_rows(out / "time_series.csv"), 31);
+
+  // Extended to t = 40: the same as a run to 40 from the start.
+  ASSERT_EQ(integrate("--t-end 40 --output " + quoted(dir / "whole40")).exit_code, 0);
+  const auto extended = run_shell(cli + " integrate --output " + quoted(out) + " --resume --t-end 40 --json");
+  ASSERT_EQ(extended.exit_code, 0) << extended.err;
+  const auto e = json::parse(extended.out);
+  const auto whole = json::parse(slurp(dir / "whole40" / "summary.json"));
+  EXPECT_EQ(e.at("t_end").get<double>(), 40.0);
+  EXPECT_EQ(e.at("samples").get<int>(), 21) << "t = 20, 21, ..., 40";
+  EXPECT_EQ(e.at("samples"), whole.at("samples"));
+  const auto series_whole = column(io::read_time_series(dir / "whole40" / "time_series.csv"), &io::TimeSeriesRow::mean_gdot);
+  EXPECT_LE(std::fabs(e.at("mean_gdot").get<double>() - whole.at("mean_gdot").get<double>()), allowed(series_whole, nullptr));
+  EXPECT_LE(std::fabs(e.at("std_gdot").get<double>() - whole.at("std_gdot").get<double>()), allowed(series_whole, nullptr));
+  // The statistics are those of the files: recomputed from the stored time series.
+  const auto rows = io::read_time_series(out / "time_series.csv");
+  ASSERT_EQ(rows.size(), 41u);
+  double sum = 0;
+  for (const auto& r : rows) sum += r.t >= 20 ? r.mean_gdot : 0.0;
+  EXPECT_NEAR(e.at("mean_gdot").get<double>(), sum / 21, 1e-14);
+
+  const auto shorter = run_shell(cli + " integrate --output " + quoted(out) + " --resume --t-end 20");
+  EXPECT_EQ(shorter.exit_code, 2);
+  EXPECT_NE(shorter.err.find("already reached t = 40"), std::string::npos) << shorter.err;
+  fs::remove_all(dir);
+}
+
+// A run directory is not overwritten by accident: a new run there is refused (exit 2, nothing
+// touched) unless --force, which starts over and leaves no file of the old run behind.
+TEST(CliIntegrate, ExistingRunDirectoryNeedsResumeOrForce) {
+  const auto dir = temp_dir("existing");
+  const auto out = dir / "run";
+  ASSERT_EQ(integrate("--t-end 3 --output " + quoted(out)).exit_code, 0);
+  const auto series = slurp(out / "time_series.csv");
+  const auto again = integrate("--t-end 4 --output " + quoted(out));
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.err_lines(), 1) << again.err;
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("--force"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(out / "time_series.csv"), series);
+  EXPECT_EQ(integrate("--resume --force --output " + quoted(out)).exit_code, 2);
+  const auto forced = integrate("--t-end 4 --field-every 0 --force --output " + quoted(out));
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(count_rows(out / "time_series.csv"), 5);
+  EXPECT_FALSE(fs::exists(out / "fields.h5")) << "a field file of the old run";
+  // An empty directory (or other files in it) is no run.
+  fs::create_directories(dir / "empty");
+  { std::ofstream(dir / "empty" / "notes.txt") << "mine"; }
+  EXPECT_EQ(integrate("--t-end 1 --output " + quoted(dir / "empty")).exit_code, 0);
+  EXPECT_TRUE(fs::exists(dir / "empty" / "notes.txt"));
+  fs::remove_all(dir);
+}
+
+// A checkpoint written before the options were stored (rheochaos 0.2) still resumes when the
+// run's flags are given; without them the refusal lists the differences and says why.
+TEST(CliIntegrate, CheckpointWithoutStoredOptionsResumesWithTheRunsFlags) {
+  const auto dir = temp_dir("legacy");
+  const auto out = dir / "run";
+  ASSERT_EQ(integrate("--output " + quoted(out) + " --stop-after 6").exit_code, 130);
+  auto checkpoint = io::load_checkpoint(out / "checkpoint.h5");
+  std::erase_if(checkpoint.run, [](const io::Attribute& a) { return a.name == "cli_options"; });
+  io::save_checkpoint(out / "checkpoint.h5", checkpoint);
+  const auto bare = run_shell(cli + " integrate --output " + quoted(out) + " --resume");
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_EQ(bare.err_lines(), 1) << bare.err;
+  EXPECT_NE(bare.err.find("sigma = 0.15 there, 0.17 here"), std::string::npos) << bare.err;
+  EXPECT_NE(bare.err.find("points = 48 there, 200 here"), std::string::npos) << bare.err;
+  EXPECT_NE(bare.err.find("did not store the options"), std::string::npos) << bare.err;
+  const auto resumed = integrate("--output " + quoted(out) + " --resume --json");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(json::parse(resumed.out).at("resumed_from").get<double>(), 5.0);
+  EXPECT_EQ(count_rows(out / "time_series.csv"), 31);
   fs::remove_all(dir);
 }

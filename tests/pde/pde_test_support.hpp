@@ -10,14 +10,14 @@ namespace pde_test {
 
 using namespace rheochaos;
 
-inline pde::RunSettings base_run(double phi = 0.7975, double sigma0 = 0.17) {
-  pde::RunSettings run;
-  run.phi = phi;
-  run.sigma0 = sigma0;
-  run.length = 10;
-  run.points = 41;
-  run.t_end = 1;
-  run.initial.perturbation.kind = pde::PerturbationKind::none;
+inline pde::Run base_run(double phi = 0.7975, double sigma0 = 0.17) {
+  pde::Run run;
+  run.problem.phi = phi;
+  run.problem.drive = base::Drive::constant(sigma0);
+  run.grid.length = 10;
+  run.grid.points = 41;
+  run.output.t_end = 1;
+  run.problem.initial.perturbation.kind = pde::PerturbationKind::none;
   return run;
 }
 

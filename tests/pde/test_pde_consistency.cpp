@@ -26,18 +26,18 @@ constexpr pde::Scheme all_schemes[] = {pde::Scheme::fd2, pde::Scheme::fd4, pde::
 
 // A smooth non-stationary profile compatible with every boundary condition: σ = σ₀,
 // w = bσ₀ + B sin²(πy/L) (w − bσ vanishes at the ends, even about them).
-void smooth_profile(pde::RunSettings& run, double B) {
-  const auto grid = pde::make_discretisation(run.scheme, run.bc, run.length,
-                                             pde::intervals_for_points(run.bc, run.points), run.plate_mass);
-  const model::FlowCurve fc = run.model.flow_curve(run.phi);
-  double sigma0 = run.sigma0;
-  run.initial.state = pde::InitialState::profile;
-  run.initial.sigma.clear();
-  run.initial.w.clear();
+void smooth_profile(pde::Run& run, double B) {
+  const auto grid = pde::make_discretisation(run.grid.scheme, run.problem.bc, run.grid.length,
+                                             pde::intervals_for_points(run.problem.bc, run.grid.points), run.problem.plate_mass);
+  const model::FlowCurve fc = run.problem.model.flow_curve(run.problem.phi);
+  double sigma0 = run.problem.drive.value;
+  run.problem.initial.state = pde::InitialState::profile;
+  run.problem.initial.sigma.clear();
+  run.problem.initial.w.clear();
   for (double y : grid->nodes()) {
-    const double s = std::sin(std::numbers::pi * y / run.length);
-    run.initial.sigma.push_back(sigma0);
-    run.initial.w.push_back(fc.b * sigma0 + B * s * s);
+    const double s = std::sin(std::numbers::pi * y / run.grid.length);
+    run.problem.initial.sigma.push_back(sigma0);
+    run.problem.initial.w.push_back(fc.b * sigma0 + B * s * s);
   }
 }
 
@@ -50,17 +50,17 @@ TEST(Stationary, HomogeneousStatesStayStationary) {
         if (state == pde::InitialState::jammed && bc == BoundaryCondition::periodic_rate) continue;
         // flow: stable σ on path 1; jammed: stable jammed state on path 2
         auto run = state == pde::InitialState::stationary_flow ? base_run(0.7975, 0.03) : base_run(0.8035, 0.2);
-        run.initial.state = state;
-        run.bc = bc;
-        run.scheme = scheme;
-        run.rate = run.model.flow_curve(run.phi).strain_rate(0.03);
-        run.points = scheme == pde::Scheme::spectral ? 25 : 41;
-        run.model.relaxation_rate = model::RelaxationRate::literal;
-        run.t_end = 50;
-        run.output_interval = 10;
+        run.problem.initial.state = state;
+        run.problem.bc = bc;
+        run.grid.scheme = scheme;
+        run.problem.rate = run.problem.model.flow_curve(run.problem.phi).strain_rate(0.03);
+        run.grid.points = scheme == pde::Scheme::spectral ? 25 : 41;
+        run.problem.model.relaxation_rate = model::RelaxationRate::literal;
+        run.output.t_end = 50;
+        run.output.interval = 10;
         Recorder rec;
         (void)pde::integrate(run, {&rec});
-        const std::vector<double> expected(rec.sigma.front().size(), run.sigma0);
+        const std::vector<double> expected(rec.sigma.front().size(), run.problem.drive.value);
         for (std::size_t i = 0; i < rec.t.size(); ++i) {
           EXPECT_LT(max_abs_diff(rec.sigma[i], expected), 1e-9)
               << model::to_string(bc) << " " << pde::to_string(scheme) << " t=" << rec.t[i];
@@ -84,12 +84,12 @@ TEST(Agreement, CvodeAndIdaAgree) {
   combos.push_back({BoundaryCondition::periodic_rate, pde::Scheme::spectral});
   for (auto [bc, scheme] : combos) {
     auto run = base_run(0.7975, 0.17);
-    run.bc = bc;
-    run.scheme = scheme;
-    run.rate = 0.05;
-    run.points = scheme == pde::Scheme::spectral ? 33 : 51;
-    run.t_end = 5;
-    run.output_interval = 0.5;
+    run.problem.bc = bc;
+    run.grid.scheme = scheme;
+    run.problem.rate = 0.05;
+    run.grid.points = scheme == pde::Scheme::spectral ? 33 : 51;
+    run.output.t_end = 5;
+    run.output.interval = 0.5;
     run.solver.rtol = 1e-9;
     run.solver.atol = 1e-12;
     smooth_profile(run, 0.02);
@@ -112,16 +112,16 @@ TEST(Agreement, FiniteDifferencesConvergeToSpectral) {
   // against Chebyshev/Fourier collocation on 33/32 points.
   for (auto bc : all_bcs) {
     auto run = base_run(0.7975, 0.03);
-    run.bc = bc;
-    run.rate = 0.05;
-    run.t_end = 3;
-    run.output_interval = 1;
+    run.problem.bc = bc;
+    run.problem.rate = 0.05;
+    run.output.t_end = 3;
+    run.output.interval = 1;
     run.solver.rtol = 1e-11;
     run.solver.atol = 1e-14;
     const bool periodic = bc == BoundaryCondition::periodic_rate;
     auto solve = [&](pde::Scheme scheme, int points) {
-      run.scheme = scheme;
-      run.points = points;
+      run.grid.scheme = scheme;
+      run.grid.points = points;
       smooth_profile(run, 0.01);
       Recorder rec;
       (void)pde::integrate(run, {&rec});
@@ -129,7 +129,7 @@ TEST(Agreement, FiniteDifferencesConvergeToSpectral) {
       // Copied: the system is a temporary and its nodes die with it.
       const std::vector<double> y = pde::make_system(run).discretisation().nodes();
       const auto j = static_cast<std::size_t>(std::find_if(y.begin(), y.end(), [&](double v) {
-                                                 return std::fabs(v - 0.5 * run.length) < 1e-9;
+                                                 return std::fabs(v - 0.5 * run.grid.length) < 1e-9;
                                                }) - y.begin());
       EXPECT_LT(j, y.size());
       for (const auto& sigma : rec.sigma) mid.push_back(sigma[j]);
@@ -163,12 +163,12 @@ TEST(FluxBalance, PlateVelocityEqualsIntegratedStrainRate) {
   // bottom at rest. fd2 (trapezoid) balances exactly, so V = ∫γ̇ to the integration tolerance.
   for (auto scheme : all_schemes) {
     auto run = base_run(0.7975, 0.03);
-    run.bc = BoundaryCondition::massive_plate;
-    run.plate_mass = 0.5;
-    run.scheme = scheme;
-    run.points = scheme == pde::Scheme::spectral ? 33 : 81;
-    run.t_end = 5;
-    run.output_interval = 0.5;
+    run.problem.bc = BoundaryCondition::massive_plate;
+    run.problem.plate_mass = 0.5;
+    run.grid.scheme = scheme;
+    run.grid.points = scheme == pde::Scheme::spectral ? 33 : 81;
+    run.output.t_end = 5;
+    run.output.interval = 0.5;
     run.solver.rtol = 1e-10;
     run.solver.atol = 1e-13;
     smooth_profile(run, 0.02);
@@ -185,12 +185,12 @@ TEST(FluxBalance, PlateVelocityEqualsIntegratedStrainRate) {
 TEST(FluxBalance, RateControlConservesTheMeanStrainRate) {
   for (auto scheme : all_schemes) {
     auto run = base_run(0.7975, 0.17);
-    run.bc = BoundaryCondition::periodic_rate;
-    run.rate = 0.05;  // with a profile the imposed mean rate is the profile's
-    run.scheme = scheme;
-    run.points = scheme == pde::Scheme::spectral ? 32 : 80;
-    run.t_end = 5;
-    run.output_interval = 0.5;
+    run.problem.bc = BoundaryCondition::periodic_rate;
+    run.problem.rate = 0.05;  // with a profile the imposed mean rate is the profile's
+    run.grid.scheme = scheme;
+    run.grid.points = scheme == pde::Scheme::spectral ? 32 : 80;
+    run.output.t_end = 5;
+    run.output.interval = 0.5;
     run.solver.rtol = 1e-10;
     run.solver.atol = 1e-13;
     smooth_profile(run, 0.02);
@@ -206,9 +206,9 @@ TEST(FluxBalance, DerivativeOfIntegratedStrainRateEqualsBoundaryFluxes) {
   // Spectral walls: d/dt ∫γ̇ dy (from the right-hand side) against ∂ᵧσ(L) − ∂ᵧσ(0) from an
   // independent Chebyshev differentiation of the nodal stresses (barycentric derivative).
   auto run = base_run(0.7975, 0.03);
-  run.scheme = pde::Scheme::spectral;
-  run.points = 33;
-  run.t_end = 1;
+  run.grid.scheme = pde::Scheme::spectral;
+  run.grid.points = 33;
+  run.output.t_end = 1;
   smooth_profile(run, 0.02);
   Recorder rec;
   (void)pde::integrate(run, {&rec});
@@ -234,29 +234,98 @@ TEST(FluxBalance, DerivativeOfIntegratedStrainRateEqualsBoundaryFluxes) {
 TEST(Checkpoint, ResumeReproducesAnUninterruptedRun) {
   for (auto integrator : {pde::IntegratorKind::cvode, pde::IntegratorKind::ida}) {
     auto run = base_run(0.7975, 0.17);
-    run.points = 101;
-    run.t_end = 20;
-    run.output_interval = 1;
+    run.grid.points = 101;
+    run.output.t_end = 20;
+    run.output.interval = 1;
     run.solver.integrator = integrator;
     run.solver.rtol = 1e-9;
     run.solver.atol = 1e-12;
-    run.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 42, 1, {}};
+    run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 42, 1, {}};
     Recorder full;
     (void)pde::integrate(run, {&full});
     // checkpoint at t = 8
     const std::size_t c = 8;
     ASSERT_DOUBLE_EQ(full.t[c], 8.0);
-    run.resume = pde::State{full.t[c], full.unknowns[c]};
+    run.resume = pde::Resume{pde::State{full.t[c], full.unknowns[c]}, {}};
     Recorder resumed;
     const auto summary = pde::integrate(run, {&resumed});
-    ASSERT_EQ(resumed.t.size(), full.t.size() - c);
+    ASSERT_EQ(resumed.t.size(), full.t.size() - c - 1) << "the resume point is not reported again";
     ASSERT_GT(max_abs_diff(full.sigma.back(), full.sigma[c]), 1e-3);
     for (std::size_t i = 0; i < resumed.t.size(); ++i) {
-      EXPECT_DOUBLE_EQ(resumed.t[i], full.t[c + i]);
-      EXPECT_LT(max_abs_diff(resumed.sigma[i], full.sigma[c + i]), 1e-6) << "t=" << resumed.t[i];
+      EXPECT_DOUBLE_EQ(resumed.t[i], full.t[c + 1 + i]);
+      EXPECT_LT(max_abs_diff(resumed.sigma[i], full.sigma[c + 1 + i]), 1e-6) << "t=" << resumed.t[i];
     }
-    EXPECT_DOUBLE_EQ(summary.t_end, 20.0);
+    EXPECT_DOUBLE_EQ(summary.t_reached, 20.0);
   }
+}
+
+// Stopped by the flag, then resumed from the outcome (state and output series): the statistics
+// are those of the uninterrupted run, also when the resume extends t_end (the window moves to
+// the second half of the longer run). The old integrator averaged only the resumed call.
+TEST(Checkpoint, StatisticsAfterStopAndResumeEqualTheUninterruptedRun) {
+  struct StopAt : pde::Observer {
+    std::atomic<bool>* flag;
+    double t_stop;
+    StopAt(std::atomic<bool>* f, double t) : flag(f), t_stop(t) {}
+    void on_output(const pde::Snapshot& s) override {
+      if (s.t >= t_stop) flag->store(true);
+    }
+  };
+  auto run = base_run(0.7975, 0.15);  // the unstable window: <gdot> oscillates
+  run.problem.model.relaxation_rate = model::RelaxationRate::absolute;
+  run.grid.points = 48;
+  run.output.t_end = 30;
+  run.solver.rtol = 1e-9;
+  run.solver.atol = 1e-11;
+  run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
+  const auto whole = pde::run(run);
+  ASSERT_TRUE(whole.completed());
+  ASSERT_EQ(whole.statistics.samples, 16);  // t = 15, 16, …, 30
+  ASSERT_GT(whole.statistics.std_gdot, 1e-3) << "the case should oscillate";
+
+  for (double t_stop : {7.0, 20.0}) {  // before and inside the window
+    std::atomic<bool> stop{false};
+    StopAt stopper(&stop, t_stop);
+    const auto first = pde::run(run, {&stopper}, &stop);
+    ASSERT_EQ(first.status, pde::RunStatus::stopped);
+    ASSERT_EQ(first.t_reached, t_stop);
+    auto rest = run;
+    rest.resume = pde::Resume{first.final_state, first.samples};
+    const auto second = pde::run(rest);
+    ASSERT_TRUE(second.completed());
+    EXPECT_EQ(second.samples.size(), whole.samples.size());
+    EXPECT_EQ(second.statistics.samples, whole.statistics.samples) << "stopped at " << t_stop;
+    // Resumed and uninterrupted trajectories differ by the restart's local errors (tolerance).
+    EXPECT_NEAR(second.statistics.mean_gdot, whole.statistics.mean_gdot, 1e-6) << "stopped at " << t_stop;
+    EXPECT_NEAR(second.statistics.std_gdot, whole.statistics.std_gdot, 1e-6) << "stopped at " << t_stop;
+  }
+
+  // A run to t = 15, extended to t = 30: the window becomes [15, 30], as for the whole run.
+  auto shorter = run;
+  shorter.output.t_end = 15;
+  const auto first = pde::run(shorter);
+  ASSERT_TRUE(first.completed());
+  EXPECT_EQ(first.statistics.samples, 8);  // t = 7.5 … 15: 8, …, 15
+  auto extended = run;
+  extended.resume = pde::Resume{first.final_state, first.samples};
+  const auto second = pde::run(extended);
+  EXPECT_EQ(second.statistics.samples, whole.statistics.samples);
+  EXPECT_NEAR(second.statistics.mean_gdot, whole.statistics.mean_gdot, 1e-6);
+  EXPECT_NEAR(second.statistics.std_gdot, whole.statistics.std_gdot, 1e-6);
+}
+
+// Welford's update: no cancellation for a large mean with small fluctuations, where the old
+// Σx²/n − mean² lost every digit.
+TEST(Checkpoint, RunStatisticsAreNumericallyStable) {
+  std::vector<pde::OutputSample> samples;
+  for (int k = 0; k <= 100; ++k) samples.push_back({static_cast<double>(k), 1e6 + (k % 2 == 0 ? 1e-4 : -1e-4)});
+  samples.insert(samples.begin() + 60, samples[59]);  // a resume point reported twice counts once
+  pde::OutputSchedule schedule;
+  schedule.t_end = 100;
+  const auto s = pde::run_statistics(samples, schedule);
+  EXPECT_EQ(s.samples, 51);
+  EXPECT_NEAR(s.mean_gdot, 1e6 + 1e-4 / 51, 1e-9);  // 26 of the 51 samples (t = 50 … 100) are even
+  EXPECT_NEAR(s.std_gdot, 1e-4 * std::sqrt(1.0 - 1.0 / (51.0 * 51.0)), 1e-9);
 }
 
 TEST(Checkpoint, StopFlagEndsTheRunCleanlyAtAnOutput) {
@@ -270,11 +339,11 @@ TEST(Checkpoint, StopFlagEndsTheRunCleanlyAtAnOutput) {
   std::atomic<bool> stop{false};
   Stopper stopper(&stop);
   auto run = base_run();
-  run.t_end = 10;
-  run.initial.perturbation.kind = pde::PerturbationKind::random;
+  run.output.t_end = 10;
+  run.problem.initial.perturbation.kind = pde::PerturbationKind::random;
   const auto summary = pde::integrate(run, {&stopper}, &stop);
-  EXPECT_TRUE(summary.stopped);
-  EXPECT_DOUBLE_EQ(summary.t_end, 3.0);
+  EXPECT_TRUE((summary.status == pde::RunStatus::stopped));
+  EXPECT_DOUBLE_EQ(summary.t_reached, 3.0);
   EXPECT_DOUBLE_EQ(summary.final_state.t, 3.0);
   EXPECT_EQ(static_cast<int>(summary.final_state.unknowns.size()), pde::make_system(run).size());
 }
@@ -282,16 +351,16 @@ TEST(Checkpoint, StopFlagEndsTheRunCleanlyAtAnOutput) {
 TEST(Errors, NegativeStressIsRejectedAtTheCrossingTime) {
   // A deep stress dip with the microstructure far above bσ: γ̇ < 0 there drives σ through 0.
   auto run = base_run(0.7975, 0.17);
-  run.model.relaxation_rate = model::RelaxationRate::absolute;  // keeps the dip flowing through sigma = 0
-  run.points = 101;
-  run.t_end = 5;
-  run.output_interval = 0.05;
-  run.initial.state = pde::InitialState::profile;
-  const auto grid = pde::make_discretisation(run.scheme, run.bc, run.length, 100);
+  run.problem.model.relaxation_rate = model::RelaxationRate::absolute;  // keeps the dip flowing through sigma = 0
+  run.grid.points = 101;
+  run.output.t_end = 5;
+  run.output.interval = 0.05;
+  run.problem.initial.state = pde::InitialState::profile;
+  const auto grid = pde::make_discretisation(run.grid.scheme, run.problem.bc, run.grid.length, 100);
   for (double y : grid->nodes()) {
     const double dip = std::exp(-(y - 5) * (y - 5));
-    run.initial.sigma.push_back(0.17 - 0.165 * dip);
-    run.initial.w.push_back(0.17 + 0.2 * dip);
+    run.problem.initial.sigma.push_back(0.17 - 0.165 * dip);
+    run.problem.initial.w.push_back(0.17 + 0.2 * dip);
   }
   Recorder odd;
   (void)pde::integrate(run, {&odd});
@@ -302,7 +371,7 @@ TEST(Errors, NegativeStressIsRejectedAtTheCrossingTime) {
       break;
     }
   ASSERT_GT(first_negative, 0) << "the odd extension run must reach sigma < 0";
-  run.model.negative_stress = model::NegativeStress::reject;
+  run.problem.model.negative_stress = model::NegativeStress::reject;
   try {
     (void)pde::integrate(run);
     FAIL() << "expected NegativeStressError";
@@ -320,11 +389,11 @@ TEST(Errors, NonFiniteStateStopsWithAnIntegrationError) {
   for (auto integrator : {pde::IntegratorKind::cvode, pde::IntegratorKind::ida}) {
     auto run = base_run();
     run.solver.integrator = integrator;
-    run.initial.state = pde::InitialState::profile;
-    const int nodes = run.points;
-    run.initial.sigma.assign(nodes, 0.17);
-    run.initial.w.assign(nodes, 0.17);
-    run.initial.sigma[nodes / 2] = 1e300;  // s|s|³ overflows: f(u) is not finite
+    run.problem.initial.state = pde::InitialState::profile;
+    const int nodes = run.grid.points;
+    run.problem.initial.sigma.assign(nodes, 0.17);
+    run.problem.initial.w.assign(nodes, 0.17);
+    run.problem.initial.sigma[nodes / 2] = 1e300;  // s|s|³ overflows: f(u) is not finite
     bool caught = false;
     try {
       (void)pde::integrate(run);
@@ -342,11 +411,11 @@ TEST(Errors, DivergingSolutionStopsWithTheLastGoodState) {
   // The guard compares max |σ|, |w|, |γ̇| with the limit at every output: a limit between the
   // initial fields (σ = w = 0.17) and a growing perturbation's peak must stop the run there.
   auto run = base_run(0.7975, 0.17);
-  run.initial.perturbation.kind = pde::PerturbationKind::mode;
-  run.initial.perturbation.mode = 1;
-  run.initial.perturbation.amplitude = 1e-3;
-  run.t_end = 30;
-  run.output_interval = 0.5;
+  run.problem.initial.perturbation.kind = pde::PerturbationKind::mode;
+  run.problem.initial.perturbation.mode = 1;
+  run.problem.initial.perturbation.amplitude = 1e-3;
+  run.output.t_end = 30;
+  run.output.interval = 0.5;
   run.solver.divergence_limit = 0.18;
   Recorder seen;
   try {

@@ -18,46 +18,46 @@ namespace {
 // Compare at y = jL/8 (bounded) or jL/4 (periodic): nodes of every uniform grid used here.
 int sample_count(BoundaryCondition bc) { return bc == BoundaryCondition::periodic_rate ? 4 : 8; }
 
-pde::RunSettings problem(BoundaryCondition bc, pde::Scheme scheme, int intervals) {
+pde::Run problem(BoundaryCondition bc, pde::Scheme scheme, int intervals) {
   auto run = base_run(0.7975, 0.03);
-  run.bc = bc;
-  run.rate = 0.05;
-  run.length = 4;
-  run.plate_mass = 0.5;
-  run.scheme = scheme;
-  run.points = bc == BoundaryCondition::periodic_rate ? intervals : intervals + 1;
-  run.t_end = 1;
-  run.output_interval = 1;
+  run.problem.bc = bc;
+  run.problem.rate = 0.05;
+  run.grid.length = 4;
+  run.problem.plate_mass = 0.5;
+  run.grid.scheme = scheme;
+  run.grid.points = bc == BoundaryCondition::periodic_rate ? intervals : intervals + 1;
+  run.output.t_end = 1;
+  run.output.interval = 1;
   run.solver.rtol = 1e-12;
   run.solver.atol = 1e-15;
-  const auto grid = pde::make_discretisation(scheme, bc, run.length, intervals, run.plate_mass);
-  const model::FlowCurve fc = run.model.flow_curve(run.phi);
-  run.initial.state = pde::InitialState::profile;
+  const auto grid = pde::make_discretisation(scheme, bc, run.grid.length, intervals, run.problem.plate_mass);
+  const model::FlowCurve fc = run.problem.model.flow_curve(run.problem.phi);
+  run.problem.initial.state = pde::InitialState::profile;
   // σ = σ₀, w = bσ₀ + B sin²(πy/L): smooth, compatible with every boundary condition.
   for (double y : grid->nodes()) {
-    const double s = std::sin(std::numbers::pi * y / run.length);
-    run.initial.sigma.push_back(run.sigma0);
-    run.initial.w.push_back(fc.b * run.sigma0 + 0.015 * s * s);
+    const double s = std::sin(std::numbers::pi * y / run.grid.length);
+    run.problem.initial.sigma.push_back(run.problem.drive.value);
+    run.problem.initial.w.push_back(fc.b * run.problem.drive.value + 0.015 * s * s);
   }
   return run;
 }
 
 // Final σ at y = jL/8 (j = 0 … 8, periodic 0 … 7).
-std::vector<double> final_samples(const pde::RunSettings& run) {
+std::vector<double> final_samples(const pde::Run& run) {
   Recorder rec;
   (void)pde::integrate(run, {&rec});
   const auto sys = pde::make_system(run);
   const auto& y = sys.discretisation().nodes();
   const auto& f = rec.sigma.back();
-  const bool periodic = run.bc == BoundaryCondition::periodic_rate;
-  const int samples = sample_count(run.bc);
+  const bool periodic = run.problem.bc == BoundaryCondition::periodic_rate;
+  const int samples = sample_count(run.problem.bc);
   const int count = periodic ? samples : samples + 1;
   std::vector<double> out;
   const int n = static_cast<int>(y.size()) - 1;
   for (int k = 0; k < count; ++k) {
-    const double x = k * run.length / samples;
-    if (run.scheme != pde::Scheme::spectral || periodic) {
-      const int j = static_cast<int>(std::lround(x / run.length * (periodic ? n + 1 : n)));
+    const double x = k * run.grid.length / samples;
+    if (run.grid.scheme != pde::Scheme::spectral || periodic) {
+      const int j = static_cast<int>(std::lround(x / run.grid.length * (periodic ? n + 1 : n)));
       out.push_back(f[j]);
       continue;
     }
@@ -137,10 +137,10 @@ INSTANTIATE_TEST_SUITE_P(AllBoundaryConditions, SpatialConvergence,
 TEST(TemporalConvergence, ErrorTracksTheTolerance) {
   // Nonlinear unstable flow (σ₀ = 0.17) with a random perturbation, fd2, 81 points, t = 3.
   auto run = base_run(0.7975, 0.17);
-  run.points = 81;
-  run.t_end = 3;
-  run.output_interval = 3;
-  run.initial.perturbation = {pde::PerturbationKind::random, 1e-2, 7, 1, {}};
+  run.grid.points = 81;
+  run.output.t_end = 3;
+  run.output.interval = 3;
+  run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-2, 7, 1, {}};
   auto solve = [&](double rtol) {
     run.solver.rtol = rtol;
     run.solver.atol = rtol * 1e-3;

@@ -35,11 +35,11 @@ class JacobianTest : public ::testing::TestWithParam<Case> {};
 TEST_P(JacobianTest, AnalyticMatchesDifferenceQuotient) {
   const Case c = GetParam();
   auto run = base_run();
-  run.scheme = c.scheme;
-  run.bc = c.bc;
-  run.rate = 0.05;
-  run.points = c.scheme == pde::Scheme::spectral ? 13 : 15;
-  run.model.relaxation_rate = c.relaxation;
+  run.grid.scheme = c.scheme;
+  run.problem.bc = c.bc;
+  run.problem.rate = 0.05;
+  run.grid.points = c.scheme == pde::Scheme::spectral ? 13 : 15;
+  run.problem.model.relaxation_rate = c.relaxation;
   const pde::SemiDiscreteSystem sys = pde::make_system(run);
   const int n = sys.size();
   for (std::uint64_t seed : {1u, 2u}) {
@@ -142,9 +142,9 @@ INSTANTIATE_TEST_SUITE_P(AllSchemes, JacobianTest, ::testing::ValuesIn(all_cases
 
 TEST(Bandwidth, FiniteDifferencesAreBandedWithSmallWidth) {
   auto run = base_run();
-  run.points = 201;
+  run.grid.points = 201;
   for (auto scheme : {pde::Scheme::fd2, pde::Scheme::fd4}) {
-    run.scheme = scheme;
+    run.grid.scheme = scheme;
     const auto sys = pde::make_system(run);
     EXPECT_LE(sys.lower_bandwidth(), scheme == pde::Scheme::fd2 ? 2 : 9);
     EXPECT_LE(sys.upper_bandwidth(), scheme == pde::Scheme::fd2 ? 2 : 9);

@@ -14,19 +14,19 @@ namespace {
 
 using namespace pde_test;
 
-pde::RunSettings paper_case(ode::Kernels kernels, pde::IntegratorKind integrator = pde::IntegratorKind::cvode) {
-  pde::RunSettings run;
-  run.phi = 0.7975;
-  run.model.Gamma = 1e-3;
-  run.sigma0 = 0.1773;
-  run.length = 10;
-  run.points = 200;
-  run.scheme = pde::Scheme::fd2;
+pde::Run paper_case(ode::Kernels kernels, pde::IntegratorKind integrator = pde::IntegratorKind::cvode) {
+  pde::Run run;
+  run.problem.phi = 0.7975;
+  run.problem.model.Gamma = 1e-3;
+  run.problem.drive = base::Drive::constant(0.1773);
+  run.grid.length = 10;
+  run.grid.points = 200;
+  run.grid.scheme = pde::Scheme::fd2;
   run.solver.rtol = 1e-6;
   run.solver.atol = 1e-9;
   run.solver.integrator = integrator;
   run.solver.kernels = kernels;
-  run.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
+  run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
   return run;
 }
 
@@ -46,8 +46,8 @@ TEST(OptimisedKernels, StatesAgreeWithSundialsToTheIntegrationError) {
   // latter's integration error (against rtol 1e-10), and is as accurate.
   for (auto integrator : {pde::IntegratorKind::cvode, pde::IntegratorKind::ida}) {
     auto run = paper_case(ode::Kernels::optimised, integrator);
-    run.t_end = 3;
-    run.output_interval = 0.05;
+    run.output.t_end = 3;
+    run.output.interval = 0.05;
     Recorder optimised, reference, exact;
     (void)pde::integrate(run, {&optimised});
     run.solver.kernels = ode::Kernels::sundials;
@@ -96,8 +96,8 @@ Moments moments(const Recorder& r, double t_half) {
 
 TEST(OptimisedKernels, LongTimeStatisticsAgreeWithSundials) {
   auto run = paper_case(ode::Kernels::optimised);
-  run.t_end = 300;
-  run.output_interval = 0.25;
+  run.output.t_end = 300;
+  run.output.interval = 0.25;
   Recorder optimised, reference;
   const auto fast = pde::integrate(run, {&optimised});
   run.solver.kernels = ode::Kernels::sundials;
@@ -109,7 +109,7 @@ TEST(OptimisedKernels, LongTimeStatisticsAgreeWithSundials) {
   EXPECT_LT(std::fabs(a.mean.mean - b.mean.mean), 2 * mean_error) << a.mean.mean << " vs " << b.mean.mean;
   EXPECT_LT(std::fabs(a.std - b.std), 2 * std_error) << a.std << " vs " << b.std;
   // Speed from cheaper steps, not looser ones: the step counts agree within 5 %.
-  EXPECT_NEAR(static_cast<double>(fast.steps), static_cast<double>(slow.steps), 0.05 * static_cast<double>(slow.steps));
+  EXPECT_NEAR(static_cast<double>(fast.stats.steps), static_cast<double>(slow.stats.steps), 0.05 * static_cast<double>(slow.stats.steps));
 }
 
 }  // namespace

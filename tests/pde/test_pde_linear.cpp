@@ -62,19 +62,19 @@ class LinearRegime : public ::testing::TestWithParam<LinearCase> {};
 TEST_P(LinearRegime, GrowthRateAndFrequencyMatchTheDispersionRelation) {
   const LinearCase c = GetParam();
   auto run = base_run(c.phi, c.sigma);
-  run.scheme = c.scheme;
-  run.bc = c.bc;
-  run.points = c.points;
-  run.initial.state = c.state;
-  run.model.relaxation_rate = model::RelaxationRate::literal;  // the analysis' linearisation
+  run.grid.scheme = c.scheme;
+  run.problem.bc = c.bc;
+  run.grid.points = c.points;
+  run.problem.initial.state = c.state;
+  run.problem.model.relaxation_rate = model::RelaxationRate::literal;  // the analysis' linearisation
   run.solver.integrator = c.integrator;
   run.solver.rtol = 1e-12;
   run.solver.atol = 1e-16;
-  const model::FlowCurve fc = run.model.flow_curve(c.phi);
-  const double Gamma = run.model.Gamma;
-  const auto grid = pde::make_discretisation(run.scheme, run.bc, run.length,
-                                             pde::intervals_for_points(run.bc, run.points));
-  const double k = mode_wavenumber(c.bc, c.mode, run.length);
+  const model::FlowCurve fc = run.problem.model.flow_curve(c.phi);
+  const double Gamma = run.problem.model.Gamma;
+  const auto grid = pde::make_discretisation(run.grid.scheme, run.problem.bc, run.grid.length,
+                                             pde::intervals_for_points(run.problem.bc, run.grid.points));
+  const double k = mode_wavenumber(c.bc, c.mode, run.grid.length);
   const double k_eff = grid->effective_wavenumber(k);
   const bool flow = c.state == pde::InitialState::stationary_flow;
   const stability::GrowthRates rates = flow ? stability::flow_growth_rates(fc, Gamma, c.sigma, k_eff)
@@ -87,10 +87,10 @@ TEST_P(LinearRegime, GrowthRateAndFrequencyMatchTheDispersionRelation) {
   // jammed δw = −q m δσ/(Ω − q), with r = q = γ̇(σ)/Γ, m = dγ̇₀/dσ.
   const double g = fc.strain_rate(c.sigma), r = g / Gamma, m = fc.frictionless_slope(c.sigma);
   const Complex ratio = flow ? r * fc.b / (omega + r) : -r * m / (omega - r);
-  run.initial.perturbation.kind = pde::PerturbationKind::mode;
-  run.initial.perturbation.mode = c.mode;
-  run.initial.perturbation.amplitude = 1e-8;
-  run.initial.perturbation.w_ratio = ratio.real();  // start on Re(eigenvector)
+  run.problem.initial.perturbation.kind = pde::PerturbationKind::mode;
+  run.problem.initial.perturbation.mode = c.mode;
+  run.problem.initial.perturbation.amplitude = 1e-8;
+  run.problem.initial.perturbation.w_ratio = ratio.real();  // start on Re(eigenvector)
 
   // (The trajectory check below allows 1% of the envelope; the rate agreement actually reached is
   // printed: ~1e-5 relative for flow, ~5e-4 for the slowly decaying jammed modes, where the
@@ -98,8 +98,8 @@ TEST_P(LinearRegime, GrowthRateAndFrequencyMatchTheDispersionRelation) {
   // About 3 e-foldings, or 3 periods, whichever is shorter, sampled 60 times.
   const double T = std::min(3.0 / std::max(std::fabs(omega.real()), 1e-12),
                             omega.imag() > 0 ? 3 * 2 * std::numbers::pi / omega.imag() : 1e300);
-  run.t_end = T;
-  run.output_interval = T / 60;
+  run.output.t_end = T;
+  run.output.interval = T / 60;
   pde_test::Recorder rec;
   (void)pde::integrate(run, {&rec});
 
@@ -122,7 +122,7 @@ TEST_P(LinearRegime, GrowthRateAndFrequencyMatchTheDispersionRelation) {
     amplitude.push_back(num / den);
   }
   ASSERT_NEAR(amplitude.front(), 1e-8, 1e-11);
-  const double dt = run.output_interval;
+  const double dt = run.output.interval;
   if (omega.imag() == 0.0) {
     const double measured = std::log(amplitude.back() / amplitude.front()) / (rec.t.back() - rec.t.front());
     std::printf("%s: predicted Omega = %.10g, measured %.10g\n", c.name, omega.real(), measured);
@@ -177,30 +177,30 @@ TEST(LinearRegimePlate, LowestPlateModeGrowsAtThePredictedRate) {
   // applies. Unstable flow, φ = 0.7975, σ₀ = 0.17.
   for (double M : {0.2, 2.0}) {
     auto run = base_run(0.7975, 0.17);
-    run.bc = model::BoundaryCondition::massive_plate;
-    run.plate_mass = M;
-    run.scheme = pde::Scheme::spectral;
-    run.points = 41;
-    run.model.relaxation_rate = model::RelaxationRate::literal;
+    run.problem.bc = model::BoundaryCondition::massive_plate;
+    run.problem.plate_mass = M;
+    run.grid.scheme = pde::Scheme::spectral;
+    run.grid.points = 41;
+    run.problem.model.relaxation_rate = model::RelaxationRate::literal;
     run.solver.rtol = 1e-12;
     run.solver.atol = 1e-16;
-    const model::FlowCurve fc = run.model.flow_curve(run.phi);
-    const double k = stability::lowest_wavenumber(run.bc, run.length, M);
-    const auto rates = stability::flow_growth_rates(fc, run.model.Gamma, run.sigma0, k);
+    const model::FlowCurve fc = run.problem.model.flow_curve(run.problem.phi);
+    const double k = stability::lowest_wavenumber(run.problem.bc, run.grid.length, M);
+    const auto rates = stability::flow_growth_rates(fc, run.problem.model.Gamma, run.problem.drive.value, k);
     const Complex omega = rates.hydrodynamic.real() >= rates.relaxational.real() ? rates.hydrodynamic : rates.relaxational;
     ASSERT_EQ(omega.imag(), 0.0) << "expected a real unstable root here";
     ASSERT_GT(omega.real(), 0.0);
-    const double r = fc.strain_rate(run.sigma0) / run.model.Gamma;
+    const double r = fc.strain_rate(run.problem.drive.value) / run.problem.model.Gamma;
     const double ratio = r * fc.b / (omega.real() + r);
-    const auto grid = pde::make_discretisation(run.scheme, run.bc, run.length, run.points - 1, M);
-    run.initial.state = pde::InitialState::profile;
+    const auto grid = pde::make_discretisation(run.grid.scheme, run.problem.bc, run.grid.length, run.grid.points - 1, M);
+    run.problem.initial.state = pde::InitialState::profile;
     const double eps = 1e-8;
     for (double y : grid->nodes()) {
-      run.initial.sigma.push_back(run.sigma0 + eps * std::cos(k * y));
-      run.initial.w.push_back(fc.b * run.sigma0 + ratio * eps * std::cos(k * y));
+      run.problem.initial.sigma.push_back(run.problem.drive.value + eps * std::cos(k * y));
+      run.problem.initial.w.push_back(fc.b * run.problem.drive.value + ratio * eps * std::cos(k * y));
     }
-    run.t_end = 3.0 / omega.real();
-    run.output_interval = run.t_end / 30;
+    run.output.t_end = 3.0 / omega.real();
+    run.output.interval = run.output.t_end / 30;
     pde_test::Recorder rec;
     (void)pde::integrate(run, {&rec});
     auto amplitude = [&](const std::vector<double>& sigma) {
@@ -208,12 +208,12 @@ TEST(LinearRegimePlate, LowestPlateModeGrowsAtThePredictedRate) {
       for (int j = 0; j < grid->node_count(); ++j) {
         if (grid->kind(j) != pde::NodeKind::unknown) continue;
         const double c = std::cos(k * grid->nodes()[j]);
-        num += c * (sigma[j] - run.sigma0);
+        num += c * (sigma[j] - run.problem.drive.value);
         den += c * c;
       }
       return num / den;
     };
-    const double measured = std::log(amplitude(rec.sigma.back()) / amplitude(rec.sigma.front())) / run.t_end;
+    const double measured = std::log(amplitude(rec.sigma.back()) / amplitude(rec.sigma.front())) / run.output.t_end;
     std::printf("plate M=%g: k=%.6f predicted Omega = %.10g, measured %.10g\n", M, k, omega.real(), measured);
     EXPECT_NEAR(measured, omega.real(), 0.01 * omega.real()) << "M = " << M;
   }

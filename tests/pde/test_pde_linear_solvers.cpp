@@ -12,13 +12,13 @@ namespace {
 
 using namespace pde_test;
 
-pde::RunSettings unstable_case(pde::Scheme scheme = pde::Scheme::fd2) {
+pde::Run unstable_case(pde::Scheme scheme = pde::Scheme::fd2) {
   auto run = base_run(0.7975, 0.1773);
-  run.points = 81;
-  run.scheme = scheme;
-  run.t_end = 2;
-  run.output_interval = 0.1;
-  run.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
+  run.grid.points = 81;
+  run.grid.scheme = scheme;
+  run.output.t_end = 2;
+  run.output.interval = 0.1;
+  run.problem.initial.perturbation = {pde::PerturbationKind::random, 1e-3, 1, 1, {}};
   return run;
 }
 
@@ -29,7 +29,7 @@ double largest_difference(const Recorder& a, const Recorder& b) {
 }
 
 // Each solver's error against a tight band run stays within 3× the default band run's.
-void expect_solvers_agree(pde::RunSettings run, std::initializer_list<pde::LinearSolverKind> kinds) {
+void expect_solvers_agree(pde::Run run, std::initializer_list<pde::LinearSolverKind> kinds) {
   auto tight = run;
   tight.solver.rtol = 1e-10;
   tight.solver.atol = 1e-13;
@@ -46,9 +46,9 @@ void expect_solvers_agree(pde::RunSettings run, std::initializer_list<pde::Linea
     ASSERT_EQ(rec.t.size(), exact.t.size());
     EXPECT_LT(largest_difference(rec, exact), 3 * reference_error)
         << pde::to_string(kind) << " with " << pde::to_string(r.solver.integrator) << ", scheme "
-        << pde::to_string(r.scheme);
+        << pde::to_string(r.grid.scheme);
     if (kind == pde::LinearSolverKind::gmres) {
-      EXPECT_EQ(summary.jac_evals, 0);
+      EXPECT_EQ(summary.stats.jac_evals, 0);
     }
   }
 }
@@ -68,21 +68,21 @@ TEST(LinearSolvers, PeriodicGridsAsReorderedBands) {
   // reordered band (optimised kernels) gives the dense solver's solution.
   for (auto scheme : {pde::Scheme::fd2, pde::Scheme::fd4}) {
     auto run = unstable_case(scheme);
-    run.bc = model::BoundaryCondition::periodic_rate;
-    run.rate = 0.05;
+    run.problem.bc = model::BoundaryCondition::periodic_rate;
+    run.problem.rate = 0.05;
     expect_solvers_agree(run, {pde::LinearSolverKind::dense, pde::LinearSolverKind::gmres});
   }
 }
 
 TEST(LinearSolvers, PeriodicSpectralWithGmres) {
   auto run = unstable_case(pde::Scheme::spectral);
-  run.bc = model::BoundaryCondition::periodic_rate;
-  run.rate = 0.05;
-  run.points = 64;
+  run.problem.bc = model::BoundaryCondition::periodic_rate;
+  run.problem.rate = 0.05;
+  run.grid.points = 64;
   expect_solvers_agree(run, {pde::LinearSolverKind::gmres});
 }
 
-void expect_rejected(pde::RunSettings run, const std::string& fragment) {
+void expect_rejected(pde::Run run, const std::string& fragment) {
   try {
     run.validate();
     FAIL() << "accepted: " << fragment;
@@ -99,7 +99,7 @@ TEST(LinearSolvers, ImpossibleCombinationsNameTheOptionAndAnAlternative) {
   spectral.solver.linear_solver = pde::LinearSolverKind::gmres;
   expect_rejected(spectral, "use dense");
   auto large = unstable_case();
-  large.points = 3000;  // 5 998 unknowns
+  large.grid.points = 3000;  // 5 998 unknowns
   large.solver.linear_solver = pde::LinearSolverKind::dense;
   expect_rejected(large, "linear solver = dense");
   expect_rejected(large, "use band or gmres");

@@ -10,7 +10,7 @@ using pde_test::base_run;
 
 namespace {
 
-void expect_rejected(const pde::RunSettings& run, const std::string& fragment) {
+void expect_rejected(const pde::Run& run, const std::string& fragment) {
   try {
     run.validate();
     ADD_FAILURE() << "accepted settings, expected a message containing '" << fragment << "'";
@@ -25,39 +25,39 @@ TEST(PdeSettings, DefaultsAreValid) { EXPECT_NO_THROW(base_run().validate()); }
 
 TEST(PdeSettings, GridTooCoarseForTheScheme) {
   auto run = base_run();
-  run.points = 2;
+  run.grid.points = 2;
   expect_rejected(run, "2 points");
-  run.points = 8;
-  run.scheme = pde::Scheme::fd4;
+  run.grid.points = 8;
+  run.grid.scheme = pde::Scheme::fd4;
   expect_rejected(run, "8 points");
-  run.points = 9;
+  run.grid.points = 9;
   EXPECT_NO_THROW(run.validate());
-  run.scheme = pde::Scheme::spectral;
-  run.points = 4;
+  run.grid.scheme = pde::Scheme::spectral;
+  run.grid.points = 4;
   expect_rejected(run, "4 points");
-  run.points = 2000;
+  run.grid.points = 2000;
   expect_rejected(run, "too fine");
-  run.scheme = pde::Scheme::fd2;
-  run.points = 100'000'000;  // would allocate gigabytes before the first step
+  run.grid.scheme = pde::Scheme::fd2;
+  run.grid.points = 100'000'000;  // would allocate gigabytes before the first step
   expect_rejected(run, "too fine");
 }
 
 TEST(PdeSettings, LengthAndTimes) {
   auto run = base_run();
-  run.length = 0;
+  run.grid.length = 0;
   expect_rejected(run, "L = 0");
-  run.length = -3;
+  run.grid.length = -3;
   expect_rejected(run, "L = -3");
   run = base_run();
-  run.t_end = 0;
+  run.output.t_end = 0;
   expect_rejected(run, "t_end = 0");
-  run.t_end = -1;
+  run.output.t_end = -1;
   expect_rejected(run, "t_end = -1");
   run = base_run();
-  run.output_interval = 0;
+  run.output.interval = 0;
   expect_rejected(run, "output interval = 0");
   run = base_run();
-  run.output_times = {0.5, 0.4};
+  run.output.times = {0.5, 0.4};
   expect_rejected(run, "output time 0.4");
 }
 
@@ -85,40 +85,40 @@ TEST(PdeSettings, Tolerances) {
 TEST(PdeSettings, NoFlowingStateForAFlowingInitialCondition) {
   // φ = 0.8035 (path 2), σ inside the jammed window: γ̇(σ) < 0.
   auto run = base_run(0.8035, 0.2);
-  ASSERT_LT(run.model.flow_curve(0.8035).strain_rate(0.2), 0);
+  ASSERT_LT(run.problem.model.flow_curve(0.8035).strain_rate(0.2), 0);
   expect_rejected(run, "sigma0 = 0.2");
-  run.initial.state = pde::InitialState::jammed;
+  run.problem.initial.state = pde::InitialState::jammed;
   EXPECT_NO_THROW(run.validate());
   // The integrator refuses too (it validates).
-  run.initial.state = pde::InitialState::stationary_flow;
+  run.problem.initial.state = pde::InitialState::stationary_flow;
   EXPECT_THROW((void)pde::integrate(run), std::invalid_argument);
 }
 
 TEST(PdeSettings, BoundaryConditionSpecificValues) {
   auto run = base_run();
-  run.bc = model::BoundaryCondition::massive_plate;
-  run.plate_mass = 0;
+  run.problem.bc = model::BoundaryCondition::massive_plate;
+  run.problem.plate_mass = 0;
   expect_rejected(run, "plate mass M = 0");
   run = base_run();
-  run.bc = model::BoundaryCondition::periodic_rate;
+  run.problem.bc = model::BoundaryCondition::periodic_rate;
   expect_rejected(run, "rate = nan");
-  run.rate = 0.05;
+  run.problem.rate = 0.05;
   EXPECT_NO_THROW(run.validate());
-  run.initial.state = pde::InitialState::jammed;
+  run.problem.initial.state = pde::InitialState::jammed;
   expect_rejected(run, "jammed");
   run = base_run();
-  run.sigma0 = -0.1;
+  run.problem.drive = base::Drive::constant(-0.1);
   expect_rejected(run, "sigma0 = -0.1");
 }
 
 TEST(PdeSettings, BadProfileAndResumeState) {
   auto run = base_run();
-  run.initial.state = pde::InitialState::profile;
-  run.initial.sigma.assign(5, 0.17);
-  run.initial.w.assign(5, 0.17);
+  run.problem.initial.state = pde::InitialState::profile;
+  run.problem.initial.sigma.assign(5, 0.17);
+  run.problem.initial.w.assign(5, 0.17);
   EXPECT_THROW((void)pde::integrate(run), std::invalid_argument);
   run = base_run();
-  run.resume = pde::State{0.5, std::vector<double>(3, 0.1)};
+  run.resume = pde::Resume{pde::State{0.5, std::vector<double>(3, 0.1)}, {}};
   EXPECT_THROW((void)pde::integrate(run), std::invalid_argument);
 }
 

@@ -20,18 +20,18 @@ struct PdeResult {
   long steps = 0;
 };
 
-pde::RunSettings pde_run(double sigma0, pde::IntegratorKind integrator) {
-  pde::RunSettings run;
-  run.sigma0 = sigma0;
-  run.points = 41;
-  run.t_end = 20.0;
+pde::Run pde_run(double sigma0, pde::IntegratorKind integrator) {
+  pde::Run run;
+  run.problem.drive = base::Drive::constant(sigma0);
+  run.grid.points = 41;
+  run.output.t_end = 20.0;
   run.solver.integrator = integrator;
   return run;
 }
 
-PdeResult run_pde(const pde::RunSettings& run) {
+PdeResult run_pde(const pde::Run& run) {
   const auto summary = pde::integrate(run);
-  return {summary.final_state.unknowns, summary.mean_gdot, summary.steps};
+  return {summary.final_state.unknowns, summary.statistics.mean_gdot, summary.stats.steps};
 }
 
 std::vector<double> dem_final_positions(std::uint64_t seed) {
@@ -53,7 +53,7 @@ std::vector<double> dem_final_positions(std::uint64_t seed) {
 }  // namespace
 
 TEST(ParallelRuns, PdeRunsOnTwoThreadsEqualSerialRuns) {
-  const std::vector<pde::RunSettings> runs{pde_run(0.12, pde::IntegratorKind::cvode),
+  const std::vector<pde::Run> runs{pde_run(0.12, pde::IntegratorKind::cvode),
                                            pde_run(0.20, pde::IntegratorKind::ida),
                                            pde_run(0.17, pde::IntegratorKind::cvode),
                                            pde_run(0.25, pde::IntegratorKind::ida)};

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "rheochaos/dem/run_state.hpp"
+#include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/csv_writer.hpp"
 
 namespace rheochaos::recording {
@@ -17,5 +18,8 @@ void save_dem_checkpoint(const std::filesystem::path& path, const dem::RunState&
 // another layout (naming the positional layout of rheochaos 0.1, which is not read) or is from
 // a different run (naming the first parameter that differs).
 [[nodiscard]] dem::RunState load_dem_checkpoint(const std::filesystem::path& path, const io::Metadata& parameters);
+// The state of a loaded checkpoint (io::RunDirectory loads and checks the parameters);
+// std::invalid_argument "cannot resume from 'path': …" for another layout.
+[[nodiscard]] dem::RunState dem_state(const io::Checkpoint& checkpoint, const std::filesystem::path& path);
 
 }  // namespace rheochaos::recording

@@ -37,6 +37,7 @@ struct DemOutputSettings {
   int field_bins = 16;              // bins of the y-profiles (when the run reports fields)
   int map_cells = 0;                // > 0: also map_cells × map_cells maps (needs fields)
   io::Metadata metadata;            // extra description for every file, e.g. {"command", "dem shear"}
+  bool force = false;               // start over in a directory that holds a run (io::RunDirectory)
 
   void validate() const;  // std::invalid_argument naming the value
 };
@@ -53,8 +54,9 @@ struct DemOutputSettings {
 class DemRecorder final : public dem::Observer {
  public:
   // Validates the output settings against the run (fields need a directory, maps need fields,
-  // resume needs a directory) and, with resume, loads the checkpoint (load_dem_checkpoint:
-  // std::invalid_argument naming why it cannot be resumed). Creates nothing.
+  // resume needs a directory), refuses a directory that already holds a run unless force or
+  // resume, and with resume loads the checkpoint (io::RunDirectory: std::invalid_argument naming
+  // why it cannot be resumed, every differing parameter listed). Creates nothing.
   DemRecorder(const dem::Run<dem::ShearProtocol>& run, DemOutputSettings output);
   DemRecorder(const dem::Run<dem::WallsProtocol>& run, DemOutputSettings output);
   DemRecorder(const dem::Run<dem::FeedbackProtocol>& run, DemOutputSettings output);

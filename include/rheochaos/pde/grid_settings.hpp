@@ -1,0 +1,26 @@
+#pragma once
+// The discretisation of a run: scheme, number of grid nodes and the length L of the domain
+// y ∈ [0, L]. The grid itself (nodes, stencils, quadrature) is a Discretisation, made for a
+// boundary condition by make_grid().
+#include <memory>
+
+#include "rheochaos/model/boundary_condition.hpp"
+#include "rheochaos/pde/discretisation.hpp"
+
+namespace rheochaos::pde {
+
+struct GridSettings {
+  Scheme scheme = Scheme::fd2;
+  int points = 200;      // grid nodes (bounded: n = points − 1 intervals; periodic: n = points)
+  double length = 10.0;  // L > 0
+
+  // Throws std::invalid_argument naming the value: L ≤ 0 or not finite, fewer than 2 or more
+  // than 10⁶ points. (A grid too coarse for the scheme is refused by make_grid.)
+  void validate() const;
+  // The grid for boundary condition `bc` (plate_mass: M of the plate condition). Validates,
+  // and throws std::invalid_argument for a grid too coarse (or, spectral, too fine) for the scheme.
+  [[nodiscard]] std::shared_ptr<const Discretisation> make_grid(model::BoundaryCondition bc,
+                                                                double plate_mass = 1.0) const;
+};
+
+}  // namespace rheochaos::pde

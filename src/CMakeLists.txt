@@ -3,11 +3,12 @@
 #
 #   base ← numerics ← ode
 #   base ← model ← stability        (model, numerics)
-#   model, numerics, ode, stability ← pde
-#   numerics, stability ← analysis   (time series: spectra, peaks, sampling)
+#   model, numerics, ode, stability ← pde ← analysis   (runs and time series: spectra, peaks,
+#                                                      sampling, Lyapunov exponents, classification)
 #   base ← io          base, numerics ← dem          (apart from the model)
-#   dem, pde, io ← recording
-#   stability, analysis, recording ← reports  (JSON forms of results, for the CLI and Python)
+#   dem, io, pde, stability ← recording  (files of runs and of the model commands)
+#   stability, analysis, fit, recording ← reports   (JSON forms of results, for the CLI and Python)
+#   model, numerics, pde ← fit       (least squares, flow-curve and Γ fits; io readers joined in apps)
 #
 # The umbrella target rheochaos::rheochaos links all of them.
 add_subdirectory(base)
@@ -20,4 +21,5 @@ add_subdirectory(analysis)
 add_subdirectory(io)
 add_subdirectory(dem)
 add_subdirectory(recording)
+add_subdirectory(fit)
 add_subdirectory(reports)

@@ -5,13 +5,13 @@
 #include <numbers>
 
 #include "commands.hpp"
-#include "rheochaos/reports/spectrum_reports.hpp"
 #include "rheochaos/analysis/log_binning.hpp"
 #include "rheochaos/analysis/spectrum_report.hpp"
 #include "rheochaos/analysis/uniform_series.hpp"
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/io/csv_writer.hpp"
 #include "rheochaos/io/numeric_table.hpp"
+#include "rheochaos/reports/spectrum_reports.hpp"
 
 namespace rheochaos::cli {
 namespace {
@@ -35,9 +35,9 @@ std::size_t pick_column(const io::NumericTable& table, const std::string& wanted
   };
   if (wanted.empty()) return named("mean_gdot").value_or(1);
   if (const auto j = named(wanted)) return *j;
-  if (wanted.find_first_not_of("0123456789") == std::string::npos && std::stoul(wanted) >= 1 &&
-      std::stoul(wanted) <= table.columns.size()) {
-    return std::stoul(wanted) - 1;
+  if (wanted.size() <= 6 && wanted.find_first_not_of("0123456789") == std::string::npos) {
+    const auto position = std::stoul(wanted);
+    if (position >= 1 && position <= table.columns.size()) return position - 1;
   }
   std::string list;
   for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -46,6 +46,9 @@ std::size_t pick_column(const io::NumericTable& table, const std::string& wanted
 }
 
 int run(const SpectrumOptions& o) {
+  if (o.bins_per_decade < 1) {
+    throw std::invalid_argument("--bins-per-decade " + std::to_string(o.bins_per_decade) + " must be >= 1");
+  }
   io::NumericTable table;
   try {
     table = io::read_numeric_table(o.file);

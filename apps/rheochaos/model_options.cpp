@@ -17,8 +17,9 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gamma) {
     app.add_option("--gamma", o.spec.Gamma, "Relaxation constant Gamma, tau = Gamma/gdot (> 0)")
         ->check(Finite)->capture_default_str()->group(group);
   }
-  app.add_option("--law", o.spec.law, "a(phi) law: power | table")
-      ->check(CLI::IsMember({"power", "table"}))->capture_default_str()->group(group);
+  app.add_option("--law", o.spec.law, "a(phi) law: power | table | constant (default: power, or constant with --a)")
+      ->check(CLI::IsMember({"power", "table", "constant"}))->group(group);
+  app.add_option("--a", o.spec.a, "Constant law: a(phi) = A at every phi (>= 0)")->check(Finite)->group(group);
   app.add_option("--a-c", o.spec.a_c, "Power law: a at phi_c (default: the critical a of b, c)")
       ->check(Finite)->group(group);
   app.add_option("--phi-c", o.spec.phi_c, "Power law: phi_c")->check(Finite)->capture_default_str()->group(group);

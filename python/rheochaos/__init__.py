@@ -8,12 +8,13 @@ returns a dict with the fields of the command's ``--json`` output.
 Model keyword arguments, accepted by every function that uses the model (defaults in brackets):
     b [1], c [1], gamma [1e-3]      flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2,
                                     relaxation constant Gamma
-    law ['power'] | 'table'         the a(phi) law
+    law ['power'] | 'table' | 'constant'   the a(phi) law (constant when a is given)
+    a                               constant law: a(phi) = a at every phi
     a_c [critical a of b, c], phi_c [0.795], phi_sigma [0.8003], phi_eta [0.819], beta [from phi_sigma]
                                     power law a = a_c ((phi_eta - phi)/(phi_eta - phi_c))^beta
     law_table                       table law: path of a file of (phi, a) rows
     negative_stress ['odd'] | 'reject'
-    relaxation ['absolute'] | 'literal'
+    relaxation ['absolute'] | 'literal' | 'positive'
 Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations
@@ -25,7 +26,7 @@ from . import _core
 __version__: str = _core.__version__
 ModelSpec = _core.ModelSpec
 
-_MODEL_KEYS = ("b", "c", "gamma", "law", "a_c", "phi_c", "phi_sigma", "phi_eta", "beta",
+_MODEL_KEYS = ("b", "c", "gamma", "law", "a", "a_c", "phi_c", "phi_sigma", "phi_eta", "beta",
                "law_table", "negative_stress", "relaxation")
 
 

@@ -5,6 +5,7 @@
 
 #include "rheochaos/dem/checkpoint_layout.hpp"
 #include "rheochaos/io/checkpoint.hpp"
+#include "rheochaos/io/numeric_attributes.hpp"
 
 namespace rheochaos::recording {
 
@@ -13,7 +14,7 @@ void save_dem_checkpoint(const std::filesystem::path& path, const dem::RunState&
   io::Checkpoint c;
   c.t = state.simulation.time;
   c.arrays = std::move(record.arrays);
-  for (auto& [name, text] : record.texts) c.run.push_back({name, std::move(text)});
+  for (auto& attribute : io::numeric_attributes(record.texts)) c.run.push_back(std::move(attribute));
   c.run.push_back({"steps", static_cast<std::int64_t>(state.simulation.steps)});
   c.parameters = parameters;
   io::save_checkpoint(path, c);
@@ -22,11 +23,7 @@ void save_dem_checkpoint(const std::filesystem::path& path, const dem::RunState&
 dem::RunState dem_state(const io::Checkpoint& c, const std::filesystem::path& path) {
   dem::CheckpointRecord record;
   record.arrays = c.arrays;
-  for (const auto& attribute : c.run) {
-    if (std::holds_alternative<std::string>(attribute.value)) {
-      record.texts.emplace_back(attribute.name, std::get<std::string>(attribute.value));
-    }
-  }
+  for (const auto& attribute : c.run) record.texts.emplace_back(attribute.name, io::to_text(attribute.value));
   try {
     return dem::from_checkpoint_record(record);
   } catch (const dem::CheckpointLayoutError& e) {

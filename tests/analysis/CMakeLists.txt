@@ -1,3 +1,5 @@
 rheochaos_add_test(test_analysis unit
   test_power_spectrum.cpp test_scipy_spectra.cpp test_spectral_peaks.cpp test_background_fit.cpp
   test_uniform_series.cpp test_sampling.cpp)
+rheochaos_add_test(test_analysis_validation validation test_lyapunov_systems.cpp test_lyapunov_model.cpp test_run_classification.cpp)
+rheochaos_add_test(test_analysis_unit unit test_lyapunov_unit.cpp test_classification.cpp)

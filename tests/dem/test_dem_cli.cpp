@@ -214,6 +214,14 @@ TEST(DemCli, StressMapsGoToHdf5AtTheFieldTimes) {
   ASSERT_EQ(maps.ny(), 7u);
   ASSERT_GE(maps.maps(), 4u);
   EXPECT_EQ(maps.t, fields.t);  // one map per profile row, at the same strains
+  // the profiles under their own names, the parameters as numbers
+  EXPECT_EQ(fields.quantities, (std::vector<std::string>{"sigma", "sliding_fraction", "gdot"}));
+  ASSERT_NE(fields.quantity("sliding_fraction"), nullptr);
+  for (double f : *fields.quantity("sliding_fraction")) EXPECT_TRUE(f >= 0.0 && f <= 1.0) << f;
+  EXPECT_EQ(rheochaos::io::find_attribute(fields.attributes, "phi"), rheochaos::io::AttributeValue(0.8));
+  EXPECT_EQ(rheochaos::io::find_attribute(fields.attributes, "particles"),
+            rheochaos::io::AttributeValue(std::int64_t{300}));
+  EXPECT_EQ(rheochaos::io::find_attribute(maps.attributes, "rate"), rheochaos::io::AttributeValue(0.02));
   const auto* sigma = maps.quantity("sigma_xy");
   const auto* pressure = maps.quantity("pressure");
   ASSERT_TRUE(sigma && pressure);
@@ -382,6 +390,33 @@ TEST(DemCli, SigintCheckpointsAFlowCurveWithinAPoint) {
   std::filesystem::remove_all(dir);
 }
 
+// The remaining long runs — stress by rate feedback and the stress scan — also checkpoint on
+// SIGINT without --checkpoint-time and say where; a resume shorter than what was reached (or
+// another scan) is refused saying so.
+TEST(DemCli, SigintCheckpointsFeedbackAndStressScanRuns) {
+  const auto dir = temp_dir("dem-sigint-feedback");
+  const std::string runs[] = {
+      "dem stress --particles 200 --sigma 0.02 --feedback-time 2 --t-end 100000 --seed 2 --threads 1",
+      "dem flowcurve --particles 200 --sigmas 0.01 0.02 --time-per-point 100000 --seed 2 --threads 1"};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto out = dir / std::to_string(k);
+    ASSERT_EQ(interrupt(runs[k] + " --output " + out.string(), dir, "sleep 1", "INT"), 130)
+        << rheochaos::testing::slurp(dir / "cli.err");
+    const auto err = rheochaos::testing::slurp(dir / "cli.err");
+    EXPECT_NE(err.find("checkpoint written to " + (out / "checkpoint.h5").string()), std::string::npos) << err;
+    EXPECT_TRUE(std::filesystem::exists(out / "checkpoint.h5"));
+  }
+  const auto shorter = run_shell(cli + " " + runs[0].substr(0, runs[0].find(" --t-end")) + " --t-end 1 --seed 2 "
+                                 "--threads 1 --resume --output " + (dir / "0").string());
+  EXPECT_EQ(shorter.exit_code, 2);
+  EXPECT_NE(shorter.err.find("beyond its t_end 1"), std::string::npos) << shorter.err;
+  const auto fewer = run_shell(cli + " dem flowcurve --particles 200 --sigmas 0.01 --time-per-point 100000 --seed 2 "
+                               "--threads 1 --resume --output " + (dir / "1").string());
+  EXPECT_EQ(fewer.exit_code, 2);
+  EXPECT_NE(fewer.err.find("sigmas = 0.01 0.02 there, 0.01 here"), std::string::npos) << fewer.err;
+  std::filesystem::remove_all(dir);
+}
+
 // The stress scan checkpoints after every point and --resume continues it bit for bit.
 TEST(DemCli, ResumedStressScanIsBitForBitTheUninterruptedOne) {
   const auto dir = temp_dir("dem-sigma-resume");
@@ -467,6 +502,8 @@ TEST(DemCli, ErrorBarThatCannotBeComputedSaysWhy) {
   ASSERT_TRUE(j.contains("sigma_err_why"));
   EXPECT_NE(j["sigma_err_why"].get<std::string>().find("fewer than the 10 blocks"), std::string::npos);
   EXPECT_NE(r.err.find("warning: no error bar for sigma_xy"), std::string::npos) << r.err;
+  EXPECT_EQ(j["gdot_err"].get<double>(), 0.0);  // the imposed rate has no error, whatever the blocks
+  EXPECT_FALSE(j.contains("gdot_err_why"));
 }
 
 TEST(DemCli, ResumeBelowTheTimeReachedSaysSo) {

@@ -3,6 +3,7 @@
 // arguments — and the one place that turns it into validated ModelParameters. Every front end
 // fills a ModelSpec and calls build(), so the rules (default a_c, β from φ_σ, which law needs
 // which field) exist once.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,7 +16,8 @@ struct ModelSpec {
   double b = 1.0;
   double c = 1.0;
   double Gamma = 1e-3;
-  std::string law = "power";  // power | table
+  std::string law;            // power | table | constant; empty: constant if `a` is given, else power
+  std::optional<double> a;    // constant: a(φ) = a at every φ (the CLI's --a)
   double a_c = 0.0;           // power: a at φ_c; 0 means the critical a of (b, c), so φ_c is the critical point
   double phi_c = 0.795;
   double phi_sigma = 0.8003;  // power: sets β unless beta is given

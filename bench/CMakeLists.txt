@@ -19,3 +19,6 @@ if(LAPACK_FOUND)
 endif()
 add_executable(bench_spectrum bench_spectrum.cpp)
 target_link_libraries(bench_spectrum PRIVATE rheochaos::rheochaos benchmark::benchmark_main)
+# λ₁ of the model to the issue's 5 % / 0.005 targets; the validation systems.
+add_executable(bench_lyapunov bench_lyapunov.cpp)
+target_link_libraries(bench_lyapunov PRIVATE rheochaos::rheochaos benchmark::benchmark_main)

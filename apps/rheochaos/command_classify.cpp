@@ -65,7 +65,7 @@ void register_classify(CLI::App& app, Registry& registry) {
   add_common_options(*sub, o.common);
   add_run_options(*sub, o.run);
   add_lyapunov_options(*sub, o.settings.lyapunov);
-  sub->add_option("--sample-interval", o.settings.sample_interval, "Time between samples of <gdot> (<= period/20)")
+  sub->add_option("--sample-interval", o.settings.sample_interval, "Time between samples of <gdot> (0: 2 pi/(20 onset frequency))")
       ->check(Finite)->capture_default_str()->group("Lyapunov");
   sub->add_option("--progress", o.progress, "Progress bar on stderr: auto (if a terminal) | always | never")
       ->check(CLI::IsMember({"auto", "always", "never"}))->capture_default_str()->group("Lyapunov");

@@ -1,7 +1,7 @@
 // rheochaos dem: discrete-element simulations of frictional disks (paper, first section and
 // appendix): collide, shear, flowcurve (--rates or --sigmas), stress (walls or --feedback-time),
-// export-lammps, lammps-thermo LOG. Each parses options, calls the library (dem::run_* with a
-// recording::DemRecorder writing the files) and prints; commands, files, fields: notes/dem.md.
+// export-lammps, lammps-thermo LOG. Each parses options, calls the library (recording::run_recorded,
+// which writes the files) and prints; commands, files, fields: notes/dem.md.
 // Exit codes: 0 ok, 2 bad input (nothing written), 1 a run failed, 130/143 stopped by
 // SIGINT/SIGTERM or --stop-after, with a checkpoint (continue with --resume).
 #include <cmath>
@@ -10,13 +10,12 @@
 #include <iostream>
 #include <memory>
 #include <type_traits>
-#include <variant>
 
 #include "commands.hpp"
-#include "rheochaos/dem/protocol_runs.hpp"
 #include "rheochaos/io/progress_bar.hpp"
 #include "rheochaos/recording/dem_files.hpp"
-#include "rheochaos/recording/dem_recorder.hpp"
+#include "rheochaos/recording/dem_recorded_run.hpp"
+#include "rheochaos/reports/dem_reports.hpp"
 #include "stop_signals.hpp"
 
 namespace rheochaos::cli {
@@ -128,52 +127,31 @@ struct CliObserver final : dem::Observer {
   StopSignals& signals;
 };
 
-json to_json(const rec::DemSummary::Fields& fields) {
-  json j = json::object();
-  for (const auto& [name, value] : fields) {
-    const auto* number = std::get_if<double>(&value);
-    j[name] = number ? number_or_null(*number) : std::visit([](const auto& v) { return json(v); }, value);
-  }
-  return j;
-}
-
-// Warnings to stderr, the summary as JSON (--json) or text, and DIR/summary.json.
+// Warnings to stderr, DIR/summary.json, the summary as JSON (--json) or text.
 int report(const rec::DemSummary& summary, const json& j, const CommonOptions& common) {
   for (const auto& warning : summary.warnings) std::cerr << "rheochaos: warning: " << warning << '\n';
   if (!common.output_dir.empty()) std::ofstream(common.output_dir + "/summary.json") << j.dump(2) << '\n';
-  if (common.json) {
-    print_json(j);
-  } else {
-    std::cout << summary.text;
-  }
-  return 0;
+  return print_result(common, j, summary.text);
 }
 
 // clock_per_step converts --stop-after (single runs) to steps; length scales the progress bar.
-template <class P, class RunFn>
-int run_protocol(const RunOptions& o, dem::Run<P> run, const std::string& command, double clock_per_step,
-                 double length, RunFn run_fn) {
+template <class P>
+int run_protocol(const RunOptions& o, const dem::Run<P>& run, const std::string& command, double clock_per_step,
+                 double length) {
   rec::DemOutputSettings out{o.common.output_dir, o.resume, o.field_bins, o.map_cells, {{"command", "dem " + command}}};
   out.force = o.force;
   if (!o.system.input.empty()) out.metadata.emplace_back("input", o.system.input);
-  rec::DemRecorder recorder(run, out);
-  run.resume = recorder.resume_state();
   const bool scan = std::is_same_v<P, dem::RateScan> || std::is_same_v<P, dem::StressScan>;
   StopSignals signals;
   const auto stop_step = static_cast<std::uint64_t>(std::llround(o.stop_after / clock_per_step));
   CliObserver cli(o, length, scan ? 0 : stop_step, signals);
-  const dem::RunOutcome outcome = run_fn(run, {&recorder, &cli}, signals.flag());
+  const auto r = rec::run_recorded(run, out, {&cli}, signals.flag());
   cli.bar.finish();
-  const rec::DemSummary summary = recorder.finish(outcome);
-  json j = to_json(summary.fields);
-  if (scan) j["points"] = json::array();
-  for (const auto& point : summary.points) j["points"].push_back(to_json(point));
-  report(summary, j, o.common);
-  if (outcome.status == dem::RunStatus::completed) return 0;
-  const std::string where = recorder.writes_files() ? "checkpoint written to " + recorder.checkpoint_path().string() +
-                                                         " (continue with --resume)"
-                                                   : "no --output: no checkpoint";
-  std::cerr << "rheochaos: stopped " << summary.stopped_at << "; " << where << '\n';
+  report(r.summary, reports::to_json(r.summary), o.common);
+  if (r.outcome.status == dem::RunStatus::completed) return 0;
+  const std::string where = r.checkpoint ? "checkpoint written to " + r.checkpoint->string() + " (continue with --resume)"
+                                         : "no --output: no checkpoint";
+  std::cerr << "rheochaos: stopped " << r.summary.stopped_at << "; " << where << '\n';
   return signals.exit_code();
 }
 
@@ -203,10 +181,8 @@ int run_stress(const Options& o) {
   walls.sigma.kind = feedback.sigma.kind = base::parse_drive_kind(o.drive_kind);
   feedback.t_end = walls.t_end;
   const double dt = o.system.numerics.dt;
-  if (feedback.feedback_time > 0.0) {
-    return run_protocol(o, make_run(o, feedback), "stress", dt, walls.t_end, dem::run_feedback);
-  }
-  return run_protocol(o, make_run(o, walls), "stress", dt, walls.t_end, dem::run_walls);
+  if (feedback.feedback_time > 0.0) return run_protocol(o, make_run(o, feedback), "stress", dt, walls.t_end);
+  return run_protocol(o, make_run(o, walls), "stress", dt, walls.t_end);
 }
 
 int run_export(const Options& o) {
@@ -230,7 +206,7 @@ int run_thermo(const Options& o) {
     meta.emplace_back("source", "LAMMPS log " + o.log);
     rec::write_thermo_files(prepare_output_dir(o.common.output_dir), table, meta);
   }
-  json j = to_json(summary.fields);
+  json j = reports::to_json(summary.fields);
   j["columns"] = table.columns;
   return report(summary, j, o.common);
 }
@@ -275,7 +251,7 @@ void register_dem(CLI::App& app, Registry& registry) {
     option(*sub, "--transient", o->shear.transient_strain, "Strain discarded before averaging");
     registry.push_back({sub, [o] {
       return run_protocol(*o, make_run(*o, o->shear), "shear", std::fabs(o->shear.rate) * o->system.numerics.dt,
-                          o->shear.strain, dem::run_shear);
+                          o->shear.strain);
     }});
   }
   {
@@ -295,10 +271,10 @@ void register_dem(CLI::App& app, Registry& registry) {
       if (sigmas->count() > 0 && rates->count() > 0) throw std::invalid_argument("give --rates or --sigmas, not both");
       if (sigmas->count() > 0) {
         const auto n = static_cast<double>(o->stresses.sigmas.size());
-        return run_protocol(*o, make_run(*o, o->stresses), "flowcurve", dt, n, dem::run_stress_scan);
+        return run_protocol(*o, make_run(*o, o->stresses), "flowcurve", dt, n);
       }
       const auto n = static_cast<double>(o->rates.rates.size());
-      return run_protocol(*o, make_run(*o, o->rates), "flowcurve", dt, n, dem::run_rate_scan);
+      return run_protocol(*o, make_run(*o, o->rates), "flowcurve", dt, n);
     }});
   }
   {

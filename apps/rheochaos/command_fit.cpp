@@ -22,6 +22,7 @@ struct FitFlowCurveOptions {
   std::vector<std::string> files;
   std::vector<double> phi;
   bool ignore_errors = false;
+  bool drop_unestimated = false;
   bool no_law = false;
   std::optional<double> density;
 };
@@ -89,6 +90,11 @@ fit::FlowCurveData load(const FitFlowCurveOptions& o, std::size_t k) {
     d.sigma_err = table.sigma_err;
     d.gdot_err = table.rate_err;
   }
+  if (o.drop_unestimated) {
+    if (const auto n = d.drop_unestimated_errors()) {
+      std::cerr << "rheochaos: warning: " << d.source << ": dropped " << n << " point(s) whose error is nan\n";
+    }
+  }
   return d;
 }
 
@@ -154,6 +160,7 @@ void register_fit(CLI::App& app, Registry& registry) {
   sub->add_option("--phi", o->phi, "Packing fraction of each file, in order (default: the files' '# phi:' line)")
       ->check(Finite);
   sub->add_flag("--ignore-errors", o->ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
+  sub->add_flag("--drop-unestimated", o->drop_unestimated, "Drop points whose error is nan (too few samples)");
   sub->add_flag("--no-law", o->no_law, "Do not fit the a(phi) power law (done for 3 or more files)");
   sub->add_option("--density", o->density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units")
       ->check(Finite);

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rheochaos/analysis/sampling.hpp"
+#include "rheochaos/analysis/spectrum_report.hpp"
 #include "rheochaos/base/statistics.hpp"
 #include "rheochaos/base/validation.hpp"
 
@@ -19,17 +21,38 @@ LyapunovSettings RunClassificationSettings::default_lyapunov() {
   return s;
 }
 
+namespace {
+
+// The spectrum of ⟨γ̇⟩: its dominant frequency, and whether its lines agree with the class.
+void spectrum_check(RunClassification& out) {
+  auto& c = out.classification;
+  if (c.kind == DynamicsClass::stationary || c.kind == DynamicsClass::jammed) return;
+  const auto report = analyse_spectrum(out.mean_gdot_series, out.sample_interval);
+  out.omega_peak = report.peaks.omega_peak;
+  if (report.sampling.warning) c.notes.push_back("spectrum: " + *report.sampling.warning);
+  if (c.kind == DynamicsClass::periodic && !report.peaks.harmonic_series()) {
+    c.notes.push_back("spectrum: the peaks are not all harmonics of one frequency");
+  }
+  if (c.kind == DynamicsClass::quasi_periodic && report.peaks.incommensurate_pairs.empty()) {
+    c.notes.push_back("spectrum: no incommensurate pair of peaks");
+  }
+}
+
+}  // namespace
+
 RunClassification classify_run(const pde::Run& run, const RunClassificationSettings& settings,
                                const LyapunovObserver& observer, const std::atomic<bool>* stop) {
-  base::require_positive("sample interval", settings.sample_interval);
+  base::require_non_negative("sample interval", settings.sample_interval);
   settings.classification.validate();
   const pde::SemiDiscreteSystem system = pde::make_system(run);
   const std::vector<double> u0 = pde::initial_state(run, system);
   LyapunovSettings s = model_settings(run, system, settings.lyapunov);
-  s.sample_interval = settings.sample_interval;
+  s.sample_interval = settings.sample_interval > 0 ? settings.sample_interval
+                                                   : recommended_output_interval(system.flow_curve(), system.Gamma(), run.problem.drive.value)
+                                                         .value_or(RunClassificationSettings::stable_sample_interval);
 
   RunClassification out;
-  out.sample_interval = settings.sample_interval;
+  out.sample_interval = s.sample_interval;
   std::vector<double> max_abs;
   const pde::SemiDiscreteSystem sampled_system = system;  // its own work buffers
   const double length = system.discretisation().length();
@@ -57,8 +80,9 @@ RunClassification classify_run(const pde::Run& run, const RunClassificationSetti
   const double tail_max = max_abs.size() >= tail ? *std::max_element(max_abs.end() - static_cast<long>(tail), max_abs.end())
                                                  : std::nan("");
   const LyapunovEstimate lambda{out.lyapunov.lambda.front(), out.lyapunov.lambda_err.front()};
-  out.classification = classify(settings.sample_interval, series, settings.classification, lambda,
+  out.classification = classify(out.sample_interval, series, settings.classification, lambda,
                                 std::isfinite(tail_max) ? std::optional<double>(tail_max) : std::nullopt);
+  spectrum_check(out);
   return out;
 }
 

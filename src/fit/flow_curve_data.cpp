@@ -60,4 +60,23 @@ void FlowCurveData::validate() const {
   }
 }
 
+std::size_t FlowCurveData::drop_unestimated_errors() {
+  std::size_t kept = 0;
+  const std::size_t n = sigma.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool unestimated = (!sigma_err.empty() && std::isnan(sigma_err[i])) || (!gdot_err.empty() && std::isnan(gdot_err[i]));
+    if (unestimated) continue;
+    sigma[kept] = sigma[i];
+    gdot[kept] = gdot[i];
+    if (!sigma_err.empty()) sigma_err[kept] = sigma_err[i];
+    if (!gdot_err.empty()) gdot_err[kept] = gdot_err[i];
+    ++kept;
+  }
+  sigma.resize(kept);
+  gdot.resize(kept);
+  if (!sigma_err.empty()) sigma_err.resize(kept);
+  if (!gdot_err.empty()) gdot_err.resize(kept);
+  return n - kept;
+}
+
 }  // namespace rheochaos::fit

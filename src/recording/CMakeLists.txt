@@ -2,4 +2,4 @@
 # the run and model modules with io.
 rheochaos_add_module(recording DEPENDS dem pde io stability
   SOURCES dem_time_series.cpp dem_checkpoint_file.cpp flow_curve_file.cpp dem_recorder.cpp dem_summary.cpp
-          dem_files.cpp stability_files.cpp pde_recorder.cpp pde_recorded_run.cpp)
+          dem_files.cpp dem_recorded_run.cpp stability_files.cpp pde_recorder.cpp pde_recorded_run.cpp)

@@ -72,6 +72,7 @@ DemSummary summarize(const dem::RunOutcome& outcome, const SummaryContext& conte
     if (p.sigma_xy.why) s.warnings.push_back("no error bar for sigma_xy" + where + ": " + *p.sigma_xy.why);
   };
   char line[256];
+  s.flow_curve = scan;
   if (scan) {
     f.emplace_back("points_done", static_cast<std::int64_t>(state.points.size()));
     for (std::size_t k = 0; k < state.points.size(); ++k) {

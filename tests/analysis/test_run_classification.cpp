@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "rheochaos/analysis/run_classification.hpp"
 
@@ -43,6 +44,12 @@ TEST(RunClassification, InsideTheWindowALimitCycleIsPeriodic) {
   EXPECT_GT(r.std_gdot, 1e-3);
   ASSERT_TRUE(c.zero_one_K.has_value());
   EXPECT_LT(*c.zero_one_K, 0.5);
+  // The spectrum's dominant line is a harmonic of the period's frequency, and agrees.
+  ASSERT_TRUE(r.omega_peak.has_value());
+  const double harmonic = *r.omega_peak * *c.period / (2 * std::numbers::pi);
+  EXPECT_NEAR(harmonic, std::round(harmonic), 0.02) << "omega_peak " << *r.omega_peak;
+  EXPECT_GE(std::round(harmonic), 1.0);
+  EXPECT_TRUE(c.notes.empty()) << c.notes.front();
 }
 
 // Samples are interpolated output times: the integration, hence λ, is the same without them.
@@ -56,7 +63,9 @@ TEST(RunClassification, SamplingDoesNotChangeTheTrajectory) {
   const auto alone = analysis::lyapunov_spectrum(run, settings.lyapunov);
   EXPECT_EQ(classified.lyapunov.lambda, alone.lambda);
   EXPECT_EQ(classified.lyapunov.final_state, alone.final_state);
-  EXPECT_EQ(classified.mean_gdot_series.size(), static_cast<std::size_t>(std::lround(50 / 0.05)));
+  EXPECT_EQ(classified.mean_gdot_series.size(),
+            static_cast<std::size_t>(std::floor(50 / classified.sample_interval + 1e-9)));
+  EXPECT_LT(classified.sample_interval, 0.25) << "2 pi/(20 onset frequency)";
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/recording/dem_checkpoint_file.hpp"
+#include "rheochaos/recording/dem_recorded_run.hpp"
 #include "rheochaos/recording/dem_time_series.hpp"
 #include "rheochaos/recording/flow_curve_file.hpp"
 #include "run_process.hpp"
@@ -107,6 +108,66 @@ TEST(DemFlowCurveFile, OneLayoutWithControlAndPhi) {
             std::string::npos)
       << text;
   EXPECT_THROW(write_flow_curve(dir / "x.csv", {p}, dem::Protocol::shear, {}), std::invalid_argument);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace rheochaos::recording
+
+namespace rheochaos::recording {
+namespace {
+
+// Stops the run once a sample at or after `step` has been taken.
+struct StopAt final : dem::Observer {
+  explicit StopAt(std::uint64_t s) : step(s) {}
+  void on_sample(const dem::Simulation&, const dem::Sample& sample) override {
+    if (sample.step >= step) flag.store(true);
+  }
+  std::uint64_t step;
+  std::atomic<bool> flag{false};
+};
+
+}  // namespace
+
+// run_recorded as a library user calls it: stopped, the state is in DIR/checkpoint.h5 and the
+// summary says where it stopped; resumed from the directory, the run ends in the state of the
+// uninterrupted one, with the same time series.
+TEST(DemRecordedRun, StopWritesTheCheckpointAndResumeFromTheDirectoryContinuesBitForBit) {
+  const auto dir = testing::temp_dir("dem-recorded");
+  dem::PackingSettings packing;
+  packing.particles = 120;
+  dem::Run<dem::ShearProtocol> run;
+  run.system.packing = packing;
+  run.numerics.threads = 1;
+  run.output.sample_every = 10;
+  run.protocol.rate = 0.02;
+  run.protocol.strain = 0.2;
+  run.protocol.transient_strain = 0.05;
+  run.protocol.blocks = 4;
+
+  const auto in = [&](const char* name, bool resume) {
+    DemOutputSettings out;
+    out.directory = dir / name;
+    out.resume = resume;
+    return out;
+  };
+  StopAt stop(100);
+  const auto stopped = run_recorded(run, in("a", false), {&stop}, &stop.flag);
+  ASSERT_EQ(stopped.outcome.status, dem::RunStatus::stopped);
+  ASSERT_TRUE(stopped.checkpoint.has_value());
+  EXPECT_TRUE(std::filesystem::exists(*stopped.checkpoint));
+  EXPECT_EQ(stopped.summary.stopped_at.rfind("at strain ", 0), 0u) << stopped.summary.stopped_at;
+  const auto resumed = run_recorded(run, in("a", true));
+  ASSERT_EQ(resumed.outcome.status, dem::RunStatus::completed);
+  const auto whole = run_recorded(run, in("b", false));
+  EXPECT_EQ(dem::state_hash(resumed.outcome.state.simulation.particles),
+            dem::state_hash(whole.outcome.state.simulation.particles));
+  EXPECT_EQ(resumed.outcome.result.sigma_xy.mean, whole.outcome.result.sigma_xy.mean);
+  const auto rows = [](const std::filesystem::path& p) {
+    const auto text = testing::slurp(p);
+    return text.substr(text.find("\nt,mean_gdot"));
+  };
+  EXPECT_EQ(rows(dir / "a" / "time_series.csv"), rows(dir / "b" / "time_series.csv"));
+  EXPECT_THROW((void)run_recorded(run, in("missing", true)), std::invalid_argument);
   std::filesystem::remove_all(dir);
 }
 

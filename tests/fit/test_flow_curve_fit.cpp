@@ -225,6 +225,11 @@ TEST(FlowCurveFit, RefusesBadDataWithAMessage) {
   auto nan_error = synthetic(truth, 0, 0.05, 0.0);
   nan_error.gdot_err[2] = std::nan("");
   EXPECT_NE(message({nan_error}).find("rate error = nan"), std::string::npos) << message({nan_error});
+  auto dropped = nan_error;
+  EXPECT_EQ(dropped.drop_unestimated_errors(), 1u);
+  EXPECT_EQ(dropped.size(), nan_error.size() - 1);
+  EXPECT_EQ(dropped.gdot[2], nan_error.gdot[3]);
+  EXPECT_EQ(dropped.gdot_err.size(), dropped.size());
   auto nan_rate = synthetic(truth, 0, 0.05, 0.0);
   nan_rate.gdot[1] = std::nan("");
   EXPECT_NE(message({nan_rate}).find("strain rate = nan"), std::string::npos);

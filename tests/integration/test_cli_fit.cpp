@@ -156,6 +156,10 @@ TEST(CliFit, BadFilesAndOptionsGetOneLineAndExitTwo) {
     EXPECT_EQ(result.err_lines(), 1) << args << "\n" << result.err;
     EXPECT_NE(result.err.find(mention), std::string::npos) << args << "\n" << result.err;
   }
+  const auto dropped = rheochaos_run("fit flowcurve " + (dir / "nan.csv").string() + " --drop-unestimated --json");
+  EXPECT_EQ(dropped.exit_code, 0) << dropped.err;
+  EXPECT_NE(dropped.err.find("dropped 1 point(s)"), std::string::npos) << dropped.err;
+  EXPECT_EQ(json::parse(dropped.out).at("points"), 3);
   std::filesystem::remove_all(dir);
 }
 

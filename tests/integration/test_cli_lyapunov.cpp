@@ -84,7 +84,7 @@ TEST(CliClassify, StationaryBelowTheWindowWithTheIssueFields) {
 
 TEST(CliClassify, BadInputIsOneLineAndExitCode2) {
   const std::pair<std::string, std::string> cases[] = {
-      {"--sample-interval 0", "sample interval"},
+      {"--sample-interval -1", "sample interval"},
       {"--points 11 --blocks 1", "blocks = 1"},
       {"--sigma nan", "--sigma"},
   };

@@ -23,6 +23,9 @@ struct FlowCurveData {
   // as a constraint g(σ) ≤ 0, not as data, and that is not implemented), an error that is negative or not
   // finite, a point whose errors are both 0 while others have errors, φ outside (0, 1).
   void validate() const;
+  // Removes the points whose error (of σ or γ̇) is NaN — the DEM writes NaN where a point had
+  // too few samples for its blocks — and returns how many were removed.
+  std::size_t drop_unestimated_errors();
 };
 
 }  // namespace rheochaos::fit

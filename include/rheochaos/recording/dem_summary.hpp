@@ -23,6 +23,7 @@ struct DemSummary {
   using Value = std::variant<std::string, double, std::int64_t, bool>;  // NaN: not available (null)
   using Fields = std::vector<std::pair<std::string, Value>>;
   Fields fields;
+  bool flow_curve = false;            // a scan: `points` is its list (maybe empty)
   std::vector<Fields> points;         // flow curves: one per completed point
   std::vector<std::string> warnings;  // one line each
   std::string text;                   // a few lines for a terminal

@@ -7,7 +7,9 @@ pybind11_add_module(rheochaos_python NO_EXTRAS  # no LTO: its serial-LTRANS warn
   module/json_to_python.cpp
   module/bind_model.cpp
   module/bind_stability.cpp
-  module/bind_spectrum.cpp)
+  module/bind_spectrum.cpp
+  module/run_spec.cpp
+  module/bind_integrate.cpp)
 set_target_properties(rheochaos_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/rheochaos)

@@ -9,6 +9,7 @@
 
 #include "bindings.hpp"
 #include "json_to_python.hpp"
+#include "numpy_arrays.hpp"
 #include "rheochaos/analysis/spectrum_report.hpp"
 #include "rheochaos/analysis/uniform_series.hpp"
 #include "rheochaos/reports/spectrum_reports.hpp"
@@ -16,25 +17,7 @@
 namespace py = pybind11;
 
 namespace rheochaos::python {
-namespace {
-
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-std::span<const double> as_span(const Array& a, const char* name) {
-  if (a.ndim() != 1) {
-    throw std::invalid_argument(std::string(name) + " must be one-dimensional, not of shape with " +
-                                std::to_string(a.ndim()) + " dimensions");
-  }
-  return {a.data(), static_cast<std::size_t>(a.shape(0))};
-}
-
-py::array_t<double> to_numpy(std::vector<double> values) {
-  auto* owner = new std::vector<double>(std::move(values));
-  py::capsule free_when_done(owner, [](void* p) { delete static_cast<std::vector<double>*>(p); });
-  return {{owner->size()}, {sizeof(double)}, owner->data(), free_when_done};  // no copy
-}
-
-}  // namespace
+using Array = InputArray;
 
 void bind_spectrum(py::module_& m) {
   m.def(

@@ -5,7 +5,9 @@
 namespace rheochaos::python {
 
 void bind_model(pybind11::module_& m);
+void bind_run_spec(pybind11::module_& m);
 void bind_stability(pybind11::module_& m);
 void bind_spectrum(pybind11::module_& m);
+void bind_integrate(pybind11::module_& m);
 
 }  // namespace rheochaos::python

@@ -13,6 +13,8 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = rheochaos::build_info::version;
   m.attr("__git_describe__") = rheochaos::build_info::git_describe;
   rheochaos::python::bind_model(m);
+  rheochaos::python::bind_run_spec(m);
   rheochaos::python::bind_stability(m);
   rheochaos::python::bind_spectrum(m);
+  rheochaos::python::bind_integrate(m);
 }

@@ -19,12 +19,29 @@ Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations
 
-from typing import Any, Optional, Sequence
+import os
+from typing import Any, Callable, Optional, Sequence, Union
 
 from . import _core
 
 __version__: str = _core.__version__
 ModelSpec = _core.ModelSpec
+RunSpec = _core.RunSpec
+
+
+class IntegrationError(RuntimeError):
+    """A model run that failed (the solver gave up, the state diverged, or sigma reached 0 with
+    negative_stress='reject'). ``str(e)`` is the library's one-line reason; ``e.t`` the time
+    reached; ``e.state`` the last good state (dict: t, y, sigma, w, gdot, unknowns); ``e.result``
+    what integrate would have returned (summary, series, checkpoint: the last good state is
+    checkpointed where the run was given output=DIR)."""
+
+    def __init__(self, reason: str, result: dict):
+        super().__init__(reason)
+        self.reason = reason
+        self.result = result
+        self.state = result.get("state")
+        self.t = result.get("t_end")
 
 _MODEL_KEYS = ("b", "c", "gamma", "law", "a", "a_c", "phi_c", "phi_sigma", "phi_eta", "beta",
                "law_table", "negative_stress", "relaxation")
@@ -65,6 +82,122 @@ def _split(kwargs: dict[str, Any]) -> tuple[ModelSpec, dict[str, Any]]:
     if kwargs:
         raise TypeError(f"unexpected argument(s): {', '.join(sorted(kwargs))}")
     return model(**model_kwargs), kwargs
+
+
+_RUN_KEYS = ("phi", "sigma", "bc", "plate_mass", "rate", "length", "t_end", "initial", "perturbation", "amplitude",
+             "mode", "seed", "points", "scheme", "integrator", "linear_solver", "krylov_dimension", "rtol", "atol",
+             "max_step", "output_interval")
+
+
+def _run_spec(**kwargs: Any) -> RunSpec:
+    """A RunSpec from run keyword arguments (None: the default); a wrong type raises TypeError."""
+    spec = RunSpec()
+    for key, value in kwargs.items():
+        if key == "initial" and isinstance(value, os.PathLike):
+            value = os.fspath(value)
+        if value is None and key == "rate":
+            continue
+        setattr(spec, key, value)
+    return spec
+
+
+def _attach(exception: BaseException, result: dict) -> BaseException:
+    """The result reached (and its state, time and checkpoint) as attributes of an exception."""
+    exception.result = result
+    exception.state = result.get("state")
+    exception.t = result.get("t_end")
+    exception.checkpoint = result.get("checkpoint")
+    return exception
+
+
+def _raise_interrupt(result: dict) -> dict:
+    """Raises what stopped a run (KeyboardInterrupt, an observer's exception) with the result
+    attached; returns the result if nothing did."""
+    interrupt = result.pop("interrupt", None)
+    if interrupt is not None:
+        raise _attach(interrupt, result)
+    return result
+
+
+def integrate(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
+              rate: Optional[float] = None, length: float = 10.0, t_end: float = 100.0,
+              initial: Union[str, "os.PathLike[str]"] = "flow", perturbation: str = "random",
+              amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+              integrator: str = "cvode", linear_solver: str = "auto", krylov_dimension: int = 10,
+              rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, output_interval: float = 1.0,
+              output: Union[str, "os.PathLike[str]", None] = None, field_every: int = 1,
+              checkpoint_interval: float = 60.0, resume: bool = False, force: bool = False, fields: int = 0,
+              observer: Optional[Callable[[dict], Any]] = None, start_from: Optional[dict] = None,
+              **model_kwargs: Any) -> dict:
+    """Integrates the sigma-w model in time, as ``rheochaos integrate`` with the same flags.
+
+    Physics: ``phi``; imposed stress ``sigma``; ``bc`` walls | top | plate | rate (``plate_mass``
+    M of the plate, ``rate`` the imposed mean strain rate of bc='rate'); system size ``length``;
+    final time ``t_end``; ``initial`` 'flow' | 'jammed' | path of a profile (fields.h5 or a table
+    of [y,] sigma, w); ``perturbation`` random | mode | none of ``amplitude`` (stress units),
+    ``mode`` number, ``seed``. Numerics: ``points`` grid nodes, ``scheme`` fd2 | fd4 | spectral,
+    ``integrator`` cvode | ida, ``linear_solver`` auto | band | dense | gmres
+    (``krylov_dimension``), ``rtol``, ``atol``, ``max_step`` (0: unlimited); an output every
+    ``output_interval``. Model keyword arguments: see the module docstring.
+
+    Files: with ``output=DIR`` the run writes what the CLI writes there (time_series.csv,
+    fields.h5 every ``field_every``-th output, checkpoint.h5 every ``checkpoint_interval``
+    wall-clock seconds and at the end, summary.json); ``resume=True`` continues the run in DIR
+    from its checkpoint (give the same arguments; a later ``t_end`` extends it), ``force=True``
+    starts over in a DIR that holds a run. Without a directory, ``start_from=result`` continues
+    an earlier result's final state (e.g. ``KeyboardInterrupt``'s ``.result``).
+
+    Returns a dict: the fields of ``rheochaos integrate --json`` (t_end reached,
+    t_end_requested, stopped, status, failure, mean_gdot, std_gdot, samples, steps, rhs_evals,
+    jac_evals, resumed_from, phi, sigma, gamma, bc, scheme, integrator, parameter_fingerprint,
+    output) plus ``series`` (NumPy arrays per output time, named like time_series.csv's
+    columns: t, mean_gdot, wall_velocity, sigma_min, sigma_max, gdot_min, gdot_max, steps,
+    rhs_evals, jac_evals), ``fields`` with ``fields=k`` > 0 (t, y and (time, node) arrays
+    sigma, w, gdot of every k-th output), ``state`` (the final state: t, y, sigma, w, gdot,
+    unknowns), ``checkpoint`` (its path or None) and ``warnings``.
+
+    ``observer(sample)`` is called at every output time with a dict (t, mean_gdot,
+    wall_velocity, sigma_min, sigma_max, gdot_min, gdot_max, and arrays y, sigma, w, gdot). The
+    integration runs with the GIL released; it takes the GIL only for the observer and to check
+    for signals at each output time.
+
+    Raises ValueError for bad input (the CLI's message), TypeError for a wrong type,
+    IntegrationError when the integration fails (with ``.state``, ``.t``, ``.result``).
+    Ctrl-C (or an exception raised by the observer) stops the run at the next output time,
+    writes its checkpoint when ``output`` was given (continue with ``resume=True``), and
+    raises KeyboardInterrupt (or the observer's exception) with ``.result``, ``.state``, ``.t``
+    and ``.checkpoint`` attached.
+    """
+    import numpy as np
+
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, plate_mass=plate_mass, rate=rate, length=length, t_end=t_end,
+                     initial=initial, perturbation=perturbation, amplitude=amplitude, mode=mode, seed=seed,
+                     points=points, scheme=scheme, integrator=integrator, linear_solver=linear_solver,
+                     krylov_dimension=krylov_dimension, rtol=rtol, atol=atol, max_step=max_step,
+                     output_interval=output_interval)
+    if observer is not None and not callable(observer):
+        raise TypeError(f"observer must be callable, not {type(observer).__name__}")
+    unknowns = resume_t = earlier_t = earlier_gdot = None
+    if start_from is not None:
+        try:
+            state, earlier = start_from["state"], start_from.get("series", {})
+            unknowns, resume_t = state["unknowns"], float(state["t"])
+        except (KeyError, TypeError) as e:
+            raise TypeError("start_from must be a result of integrate (with 'state': t and unknowns)") from e
+        if "t" in earlier and "mean_gdot" in earlier:
+            earlier_t, earlier_gdot = earlier["t"], earlier["mean_gdot"]
+    result = _core._integrate(model_spec, spec, "" if output is None else os.fspath(output), bool(resume),
+                              bool(force), field_every, checkpoint_interval, fields, observer, unknowns,
+                              0.0 if resume_t is None else resume_t, earlier_t, earlier_gdot)
+    if start_from is not None and earlier_t is not None:
+        keep = np.asarray(earlier_t) <= resume_t
+        result["series"] = {name: np.concatenate([np.asarray(start_from["series"][name])[keep], values])
+                            for name, values in result["series"].items() if name in start_from["series"]}
+    _raise_interrupt(result)
+    if result["status"] == "failed":
+        raise IntegrationError(result["failure"], result)
+    return result
 
 
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
@@ -131,4 +264,5 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
                            prominence, resample, column)
 
 
-__all__ = ["__version__", "ModelSpec", "model", "stability", "flowcurve", "phase_diagram", "spectrum"]
+__all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
+           "phase_diagram", "spectrum", "integrate"]

@@ -1,0 +1,30 @@
+#pragma once
+// rheochaos._core.RunSpec: one model run as the `integrate` command's run flags state it (the
+// same names, the defaults of pde::Run), shared by integrate, lyapunov and classify. Its typed
+// attributes refuse a wrong type (TypeError); to_run validates the values (ValueError naming
+// them, as the CLI).
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <string>
+
+#include "rheochaos/model/model_spec.hpp"
+#include "rheochaos/pde/run.hpp"
+
+namespace rheochaos::python {
+
+struct RunSpec {
+  RunSpec();  // the defaults of a default pde::Run
+  double phi, sigma, plate_mass, rate, length, amplitude, rtol, atol, max_step, t_end, output_interval;
+  std::string bc = "walls", initial = "flow", perturbation = "random", scheme = "fd2", integrator = "cvode",
+              linear_solver = "auto";
+  int mode, points, krylov_dimension;
+  std::uint64_t seed;
+};
+
+// The run these settings describe, validated (std::invalid_argument naming the value).
+[[nodiscard]] pde::Run to_run(const model::ModelSpec& model, const RunSpec& spec);
+
+void bind_run_spec(pybind11::module_& m);
+
+}  // namespace rheochaos::python

@@ -17,4 +17,5 @@ PYBIND11_MODULE(_core, m) {
   rheochaos::python::bind_stability(m);
   rheochaos::python::bind_spectrum(m);
   rheochaos::python::bind_integrate(m);
+  rheochaos::python::bind_analysis(m);
 }

@@ -200,6 +200,84 @@ def integrate(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate
     return result
 
 
+_LYAPUNOV_DOC = """    Lyapunov settings (None: the command's default): ``exponents`` K, ``transient`` time
+    discarded first, ``t_max`` / ``t_min`` longest / shortest averaging time, ``tolerance`` and
+    ``absolute_tolerance`` (stop when every error <= max(tolerance |lambda|, absolute_tolerance)),
+    ``qr_interval`` (0: chosen in the transient), ``blocks`` batch means for the error bars."""
+
+
+def _lyapunov_args(**kwargs: Any) -> Any:
+    args = _core.LyapunovArgs()
+    for key, value in kwargs.items():
+        setattr(args, key, value)
+    return args
+
+
+def lyapunov(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
+             rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, system: str = "model", size: int = 40,
+             forcing: float = 8.0, exponents: Optional[int] = None, transient: Optional[float] = None,
+             t_max: Optional[float] = None, t_min: Optional[float] = None, tolerance: Optional[float] = None,
+             absolute_tolerance: Optional[float] = None, qr_interval: Optional[float] = None,
+             blocks: Optional[int] = None, observer: Optional[Callable[[dict], Any]] = None,
+             **model_kwargs: Any) -> dict:
+    """The K largest Lyapunov exponents of a model run (integrate's run arguments) or of a
+    validation ``system`` ('lorenz', or 'lorenz96' of ``size`` variables and ``forcing``), as
+    ``rheochaos lyapunov --json``: lambda (largest first), lambda_err, kaplan_yorke,
+    t_transient, t_average, t_end, qr_interval, intervals, blocks, trace_average, lambda_sum,
+    converged, stopped, steps, rhs_evals (and for the model phi, sigma, gamma, length, points).
+
+{doc}
+
+    ``observer(progress)`` is called after every QR interval with a dict (t, transient,
+    t_average, qr_interval, lambda, lambda_err); the run releases the GIL. Ctrl-C (or an
+    exception of the observer) ends it at the next interval and raises KeyboardInterrupt (or
+    that exception) with the estimates so far as ``.result``. Bad input raises ValueError.
+    """
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, plate_mass=plate_mass, rate=rate, length=length, initial=initial,
+                     perturbation=perturbation, amplitude=amplitude, mode=mode, seed=seed, points=points,
+                     scheme=scheme, rtol=rtol, atol=atol, max_step=max_step)
+    args = _lyapunov_args(exponents=exponents, transient=transient, t_max=t_max, t_min=t_min, tolerance=tolerance,
+                          absolute_tolerance=absolute_tolerance, qr_interval=qr_interval, blocks=blocks)
+    return _raise_interrupt(_core._lyapunov(model_spec, spec, args, system, size, forcing, observer))
+
+
+def classify(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
+             rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, sample_interval: float = 0.0,
+             exponents: Optional[int] = None, transient: Optional[float] = None, t_max: Optional[float] = None,
+             t_min: Optional[float] = None, tolerance: Optional[float] = None,
+             absolute_tolerance: Optional[float] = None, qr_interval: Optional[float] = None,
+             blocks: Optional[int] = None, observer: Optional[Callable[[dict], Any]] = None,
+             **model_kwargs: Any) -> dict:
+    """Classifies a model run (integrate's run arguments) as stationary, jammed, periodic,
+    quasi-periodic or chaotic, as ``rheochaos classify --json``: class, period, multiplicity,
+    lambda, lambda_err, zero_one_K, return_time, maxima, mean, std, notes, omega_peak,
+    mean_gdot, std_gdot, sample_interval, samples, t_transient, t_average, lyapunov (the
+    Lyapunov run), phi, sigma, gamma, length, points; plus ``mean_gdot_series`` (NumPy: <gdot>
+    every sample_interval over the averaging window). ``sample_interval`` 0: 2 pi/(20 onset
+    frequency).
+
+{doc}
+
+    ``observer``, Ctrl-C and errors as for lyapunov().
+    """
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, plate_mass=plate_mass, rate=rate, length=length, initial=initial,
+                     perturbation=perturbation, amplitude=amplitude, mode=mode, seed=seed, points=points,
+                     scheme=scheme, rtol=rtol, atol=atol, max_step=max_step)
+    args = _lyapunov_args(exponents=exponents, transient=transient, t_max=t_max, t_min=t_min, tolerance=tolerance,
+                          absolute_tolerance=absolute_tolerance, qr_interval=qr_interval, blocks=blocks)
+    return _raise_interrupt(_core._classify(model_spec, spec, args, sample_interval, observer))
+
+
+lyapunov.__doc__ = lyapunov.__doc__.replace("{doc}", _LYAPUNOV_DOC)
+classify.__doc__ = classify.__doc__.replace("{doc}", _LYAPUNOV_DOC)
+
+
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
               bc: str = "walls", length: Optional[float] = None, plate_mass: float = 0.0,
               k_points: int = 0, k_max: float = 0.0, **model_kwargs: Any) -> dict:
@@ -265,4 +343,4 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
-           "phase_diagram", "spectrum", "integrate"]
+           "phase_diagram", "spectrum", "integrate", "lyapunov", "classify"]

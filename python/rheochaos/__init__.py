@@ -84,6 +84,15 @@ def _split(kwargs: dict[str, Any]) -> tuple[ModelSpec, dict[str, Any]]:
     return model(**model_kwargs), kwargs
 
 
+class FitError(RuntimeError):
+    """A fit that gave no valid model (did not converge, or c ran to its bound 0): what the CLI
+    reports with exit code 1. ``e.result`` is the dict of the best point (the command's --json)."""
+
+    def __init__(self, message: str, result: dict):
+        super().__init__(message)
+        self.result = result
+
+
 _RUN_KEYS = ("phi", "sigma", "bc", "plate_mass", "rate", "length", "t_end", "initial", "perturbation", "amplitude",
              "mode", "seed", "points", "scheme", "integrator", "linear_solver", "krylov_dimension", "rtol", "atol",
              "max_step", "output_interval")
@@ -278,6 +287,93 @@ lyapunov.__doc__ = lyapunov.__doc__.replace("{doc}", _LYAPUNOV_DOC)
 classify.__doc__ = classify.__doc__.replace("{doc}", _LYAPUNOV_DOC)
 
 
+def _curve_input(curve: Any, phi: Optional[float]) -> Any:
+    import numpy as np
+
+    c = _core.CurveInput()
+    if isinstance(curve, (str, os.PathLike)):
+        c.file = os.fspath(curve)
+    elif isinstance(curve, dict):
+        unknown = sorted(set(curve) - {"sigma", "gdot", "sigma_err", "gdot_err", "phi"})
+        if unknown:
+            raise TypeError(f"unknown flow-curve key(s): {', '.join(unknown)}")
+        for key in ("sigma", "gdot", "sigma_err", "gdot_err"):
+            if curve.get(key) is not None:
+                setattr(c, key, np.ascontiguousarray(curve[key], dtype=float))
+        if curve.get("phi") is not None:
+            c.phi = curve["phi"]
+    else:
+        raise TypeError(f"a flow curve is a file path or a dict of arrays (sigma, gdot, ...), not {type(curve).__name__}")
+    if phi is not None:
+        c.phi = phi
+    return c
+
+
+def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, ignore_errors: bool = False,
+                  drop_unestimated: bool = False, no_law: bool = False, density: Optional[float] = None) -> dict:
+    """Fits the flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2 to measured curves, a per
+    curve and b, c shared, as ``rheochaos fit flowcurve --json``: sources, phi, a, a_err, b,
+    b_err, c, c_err, sigma_c, chi2, chi2_dof, dof, points, converged, why, correlation,
+    residuals, warnings, ...; with three or more packings the a(phi) power law (law_K, phi_eta,
+    beta, phi_c, phi_sigma, a_c, ...); with b > 0 the model's units (stress_unit, rate_unit,
+    time_unit, length_unit with ``density``, ...). Plus ``valid_model`` and
+    ``dropped_unestimated``.
+
+    Each curve is a file (the DEM's flowcurve.csv, or a CSV with sigma, gdot[, sigma_err,
+    gdot_err]) or a dict of arrays sigma, gdot (and sigma_err, gdot_err, phi). ``phi``: the
+    packing fraction of each curve, in order (default: the file's '# phi:' line).
+    ``ignore_errors``: unit weights; ``drop_unestimated``: drop points whose error is NaN;
+    ``no_law``: no a(phi) law. Raises ValueError for bad data, FitError (with ``.result``) when
+    the fit gives no valid model.
+    """
+    import warnings
+
+    if isinstance(curves, (str, os.PathLike, dict)):
+        curves = [curves]
+    curves = list(curves)
+    if phi is not None:
+        phi = [float(p) for p in phi]
+        if len(phi) != len(curves):
+            raise ValueError(f"phi given {len(phi)} times for {len(curves)} curves (give it once per curve, in order)")
+    inputs = [_curve_input(c, None if phi is None else phi[k]) for k, c in enumerate(curves)]
+    result = _core._fit_flowcurve(inputs, bool(ignore_errors), bool(drop_unestimated), bool(no_law), density)
+    if result["dropped_unestimated"]:
+        warnings.warn(f"dropped {result['dropped_unestimated']} point(s) whose error is nan", stacklevel=2)
+    if not result["valid_model"]:
+        why = "c ran to its bound 0: no valid model" if result["converged"] else "the fit did not converge: " + result["why"]
+        raise FitError(why, result)
+    return result
+
+
+def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = None, gdot: Any = None,
+              gdot_err: Any = None, t_step: float = 0.0, phi: float = 0.7975, bc: str = "walls",
+              length: float = 10.0, points: int = 65, plate_mass: float = 1.0, gamma_min: float = 1e-5,
+              gamma_max: float = 1.0, **model_kwargs: Any) -> dict:
+    """Fits Gamma to the mean strain rate after a stress step from ``sigma_before`` to ``sigma``
+    at ``t_step``, as ``rheochaos fit gamma --json``: gamma, gamma_err, gamma_profile_lo,
+    gamma_profile_hi, chi2, chi2_dof, dof, points, errors_given, converged, why, integrations,
+    t, gdot, gdot_model, residuals, warnings.
+
+    ``data``: a time_series.csv (model or DEM run), or give arrays ``t``, ``gdot`` (optionally
+    ``gdot_err``); rows up to ``t_step`` are dropped. The model integrated: ``phi``, ``bc``
+    (walls | top | plate), ``length``, ``points``, ``plate_mass`` and the model keyword
+    arguments (except gamma); the starting scan of Gamma spans [``gamma_min``, ``gamma_max``].
+    Raises ValueError for bad input, FitError (with ``.result``) when the fit does not converge.
+    """
+    import numpy as np
+
+    if "gamma" in model_kwargs:
+        raise TypeError("fit_gamma fits gamma: it takes no gamma argument")
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, length=length, points=points, plate_mass=plate_mass)
+    file = None if data is None else os.fspath(data)
+    arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot, gdot_err)]
+    result = _core._fit_gamma(model_spec, spec, file, *arrays, sigma_before, t_step, gamma_min, gamma_max)
+    if not result["converged"]:
+        raise FitError("the Gamma fit did not converge: " + result["why"], result)
+    return result
+
+
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
               bc: str = "walls", length: Optional[float] = None, plate_mass: float = 0.0,
               k_points: int = 0, k_max: float = 0.0, **model_kwargs: Any) -> dict:
@@ -343,4 +439,5 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
-           "phase_diagram", "spectrum", "integrate", "lyapunov", "classify"]
+           "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
+           "fit_flowcurve", "fit_gamma", "FitError"]

@@ -1,0 +1,147 @@
+// rheochaos.fit_flowcurve and rheochaos.fit_gamma: the `fit flowcurve` and `fit gamma` commands
+// (fit::study_flow_curves, fit::fit_gamma_step) on files, as the CLI reads them, or arrays; the
+// dicts are the commands' --json (reports/fit_reports.hpp).
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "json_to_python.hpp"
+#include "numpy_arrays.hpp"
+#include "rheochaos/fit/flow_curve_study.hpp"
+#include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/io/flow_curve_reader.hpp"
+#include "rheochaos/io/time_series_writer.hpp"
+#include "rheochaos/reports/fit_reports.hpp"
+#include "run_spec.hpp"
+
+namespace py = pybind11;
+
+namespace rheochaos::python {
+namespace {
+
+std::vector<double> values(const std::optional<InputArray>& a, const std::string& name) {
+  if (!a) return {};
+  const auto s = as_span(*a, name);
+  return {s.begin(), s.end()};
+}
+
+// One data set; a file is read as the CLI reads it (unreadable: ValueError).
+struct CurveInput {
+  std::optional<std::string> file;
+  std::optional<double> phi;
+  std::optional<InputArray> sigma, gdot, sigma_err, gdot_err;
+};
+
+fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated, std::size_t& dropped) {
+  fit::FlowCurveData d;
+  if (in.file) {
+    io::FlowCurveTable table;
+    try {
+      table = io::read_flow_curve(*in.file);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(e.what());
+    }
+    d.source = *in.file;
+    d.phi = table.phi.value_or(d.phi);
+    d.sigma = std::move(table.sigma);
+    d.gdot = std::move(table.rate);
+    d.sigma_err = std::move(table.sigma_err);
+    d.gdot_err = std::move(table.rate_err);
+  } else {
+    if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
+    d.sigma = values(in.sigma, "sigma");
+    d.gdot = values(in.gdot, "gdot");
+    d.sigma_err = values(in.sigma_err, "sigma_err");
+    d.gdot_err = values(in.gdot_err, "gdot_err");
+  }
+  if (in.phi) d.phi = *in.phi;
+  if (ignore_errors) d.sigma_err.clear(), d.gdot_err.clear();
+  if (drop_unestimated) dropped += d.drop_unestimated_errors();
+  return d;
+}
+
+}  // namespace
+
+void bind_fit(py::module_& m) {
+  py::class_<CurveInput>(m, "CurveInput")
+      .def(py::init<>())
+      .def_readwrite("file", &CurveInput::file)
+      .def_readwrite("phi", &CurveInput::phi)
+      .def_readwrite("sigma", &CurveInput::sigma)
+      .def_readwrite("gdot", &CurveInput::gdot)
+      .def_readwrite("sigma_err", &CurveInput::sigma_err)
+      .def_readwrite("gdot_err", &CurveInput::gdot_err);
+
+  m.def(
+      "_fit_flowcurve",
+      [](const std::vector<CurveInput>& curves, bool ignore_errors, bool drop_unestimated, bool no_law,
+         std::optional<double> density) {
+        if (curves.empty()) throw std::invalid_argument("no flow curve given");
+        std::vector<fit::FlowCurveData> data;
+        std::size_t dropped = 0;
+        for (const auto& c : curves) data.push_back(load(c, ignore_errors, drop_unestimated, dropped));
+        std::optional<fit::FlowCurveStudy> s;
+        {
+          py::gil_scoped_release release;
+          s = fit::study_flow_curves(data, {!no_law, density});
+        }
+        auto result = to_python(reports::to_json(s->flow, s->law_or_null(), s->units)).cast<py::dict>();
+        result["valid_model"] = s->flow.valid_model();
+        result["dropped_unestimated"] = dropped;
+        return result;
+      },
+      py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"));
+
+  m.def(
+      "_fit_gamma",
+      [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
+         std::optional<InputArray> t, std::optional<InputArray> gdot, std::optional<InputArray> gdot_err,
+         double sigma_before, double t_step, double gamma_min, double gamma_max) {
+        fit::StepExperiment e;
+        e.run = to_run(model, spec);
+        e.sigma_before = sigma_before;
+        fit::StepResponseData data;
+        std::vector<double> times, rates, errors;
+        if (file) {
+          if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
+          std::vector<io::TimeSeriesRow> rows;
+          try {
+            rows = io::read_time_series(*file);
+          } catch (const std::runtime_error& err) {
+            throw std::invalid_argument(err.what());
+          }
+          data.source = *file;
+          for (const auto& r : rows) times.push_back(r.t), rates.push_back(r.mean_gdot);
+        } else {
+          if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
+          times = values(t, "t");
+          rates = values(gdot, "gdot");
+          errors = values(gdot_err, "gdot_err");
+          if (!errors.empty() && errors.size() != times.size()) throw std::invalid_argument("gdot_err and t differ in length");
+          data.source = "arrays";
+        }
+        if (rates.size() != times.size()) throw std::invalid_argument("t and gdot differ in length");
+        for (std::size_t i = 0; i < times.size(); ++i) {  // as the CLI: the rows after the step, timed from it
+          if (times[i] > t_step) {
+            data.t.push_back(times[i] - t_step);
+            data.gdot.push_back(rates[i]);
+            if (!errors.empty()) data.gdot_err.push_back(errors[i]);
+          }
+        }
+        fit::GammaFitSettings settings;
+        settings.gamma_min = gamma_min;
+        settings.gamma_max = gamma_max;
+        std::optional<fit::GammaFit> r;
+        {
+          py::gil_scoped_release release;
+          r = fit::fit_gamma_step(data, e, settings);
+        }
+        return to_python(reports::to_json(*r, data));
+      },
+      py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("gdot_err"),
+      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"));
+}
+
+}  // namespace rheochaos::python

@@ -11,5 +11,6 @@ void bind_spectrum(pybind11::module_& m);
 void bind_integrate(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 void bind_fit(pybind11::module_& m);
+void bind_dem(pybind11::module_& m);
 
 }  // namespace rheochaos::python

@@ -374,6 +374,124 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
     return result
 
 
+_DEM_DOC = """    System (None: the command's default): ``particles`` [2000] disks of diameters 0.7, 0.8,
+    0.9, 1 at packing fraction ``phi`` [0.8] from ``seed`` [1], or the configuration file
+    ``input``; contacts ``k`` [1], ``eta`` [1] (normal and tangential), ``mu`` [2],
+    ``clip_attractive``; ``dt`` [0.05], ``skin`` [0.3], ``threads`` [0: all; results do not
+    depend on it]; a sample every ``sample_every`` [20] steps, ``blocks`` [10] for the error bars.
+    With ``output=DIR`` the run writes the CLI's files there (time_series.csv, summary.json,
+    checkpoint.h5, ...; single runs also fields.h5 every ``fields_every`` with ``field_bins``
+    bins and ``map_cells`` stress maps); ``resume=True`` continues it bit for bit, ``force=True``
+    starts over.
+
+    Returns the command's --json fields plus ``series`` (NumPy arrays per sample: step, time,
+    strain, gamma_dot, wall_velocity, wall_displacement, sigma_imposed, sigma_xy,
+    sigma_xy_contact, pressure, coordination, sliding_fraction, point), ``checkpoint`` and
+    ``warnings``. ``observer(sample)`` gets each sample as a dict; the run releases the GIL.
+    Ctrl-C (or an exception of the observer) stops it at the next sample, checkpoints with
+    ``output``, and raises KeyboardInterrupt (or that exception) with ``.result`` attached.
+    Bad input raises ValueError with the CLI's message."""
+
+
+def _dem(command: str, output: Any, resume: bool, force: bool, observer: Any, **kwargs: Any) -> dict:
+    args = _core.DemArgs()
+    for key, value in kwargs.items():
+        if value is None:
+            continue
+        if key == "input":
+            value = os.fspath(value)
+        if key in ("rates", "sigmas"):
+            value = [float(v) for v in value]
+        setattr(args, key, value)
+    result = _core._dem(command, args, "" if output is None else os.fspath(output), bool(resume), bool(force), observer)
+    return _raise_interrupt(result)
+
+
+def dem_shear(rate: Optional[float] = None, strain: Optional[float] = None, transient: Optional[float] = None,
+              particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
+              input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
+              mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
+              skin: Optional[float] = None, threads: Optional[int] = None, sample_every: Optional[int] = None,
+              blocks: Optional[int] = None, checkpoint_strain: Optional[float] = None,
+              fields_every: Optional[float] = None, field_bins: Optional[int] = None,
+              map_cells: Optional[int] = None, output: Optional[str] = None, resume: bool = False,
+              force: bool = False, observer: Optional[Callable[[dict], Any]] = None) -> dict:
+    """Lees-Edwards simple shear at a fixed ``rate`` [0.01] up to ``strain`` [2], averaging after
+    ``transient`` [0.5], as ``rheochaos dem shear --json`` (sigma_xy, pressure, coordination,
+    sliding fraction with error bars, ...); ``checkpoint_strain``: checkpoint every this strain.
+
+{doc}
+    """
+    return _dem("shear", output, resume, force, observer, rate=rate, shear_strain=strain, shear_transient=transient,
+                particles=particles, phi=phi, seed=seed, input=input, k=k, eta=eta, mu=mu,
+                clip_attractive=clip_attractive, dt=dt, skin=skin, threads=threads, sample_every=sample_every,
+                blocks=blocks, checkpoint_every=checkpoint_strain, fields_every=fields_every, field_bins=field_bins,
+                map_cells=map_cells)
+
+
+def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[float] = None,
+                  transient: Optional[float] = None, sigmas: Optional[Sequence[float]] = None,
+                  feedback_time: Optional[float] = None, time_per_point: Optional[float] = None,
+                  initial_rate: Optional[float] = None, particles: Optional[int] = None, phi: Optional[float] = None,
+                  seed: Optional[int] = None, input: Optional[str] = None, k: Optional[float] = None,
+                  eta: Optional[float] = None, mu: Optional[float] = None, clip_attractive: Optional[bool] = None,
+                  dt: Optional[float] = None, skin: Optional[float] = None, threads: Optional[int] = None,
+                  sample_every: Optional[int] = None, blocks: Optional[int] = None, output: Optional[str] = None,
+                  resume: bool = False, force: bool = False,
+                  observer: Optional[Callable[[dict], Any]] = None) -> dict:
+    """A DEM flow curve, as ``rheochaos dem flowcurve --json`` (``points``: one dict per
+    completed point): the stress at imposed ``rates`` [1e-3, 3e-3, 1e-2, 3e-2, 0.1], each for
+    ``strain`` [1] after ``transient`` [0.3] and continuing the last; or, with ``sigmas``, the
+    rate at imposed stresses by rate feedback (d rate/dt = (sigma - sigma_xy)/``feedback_time``
+    [2], ``time_per_point`` [500], second half averaged, from ``initial_rate`` [1e-3]).
+
+{doc}
+    """
+    if rates is not None and sigmas is not None:
+        raise ValueError("give rates or sigmas, not both")
+    return _dem("flowcurve", output, resume, force, observer, rates=rates, scan_strain=strain,
+                scan_transient=transient, sigmas=sigmas, scan_feedback_time=feedback_time,
+                time_per_point=time_per_point, scan_initial_rate=initial_rate, particles=particles, phi=phi,
+                seed=seed, input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
+                threads=threads, sample_every=sample_every, blocks=blocks)
+
+
+def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma_final: Optional[float] = None,
+               t_change: Optional[float] = None, ramp_duration: Optional[float] = None, cycles: Optional[int] = None,
+               amplitude: Optional[float] = None, angular_frequency: Optional[float] = None,
+               t_end: Optional[float] = None, layer: Optional[float] = None, wall_mass: Optional[float] = None,
+               feedback_time: Optional[float] = None, initial_rate: Optional[float] = None,
+               particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
+               input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
+               mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
+               skin: Optional[float] = None, threads: Optional[int] = None, sample_every: Optional[int] = None,
+               blocks: Optional[int] = None, checkpoint_time: Optional[float] = None,
+               fields_every: Optional[float] = None, field_bins: Optional[int] = None,
+               map_cells: Optional[int] = None, output: Optional[str] = None, resume: bool = False,
+               force: bool = False, observer: Optional[Callable[[dict], Any]] = None) -> dict:
+    """Stress control sigma(t), as ``rheochaos dem stress --json``: a frozen rough bottom and a top
+    wall (``layer`` [1.5] largest diameters thick, ``wall_mass`` [0: its disks']) driven by
+    sigma Lx up to ``t_end`` [100]; or with ``feedback_time`` > 0 a Lees-Edwards cell whose rate
+    follows d rate/dt = (sigma - sigma_xy)/feedback_time from ``initial_rate``. The drive
+    ``drive`` constant | step | ramp | oscillation: ``sigma`` [0.01] (before the change; the
+    mean of an oscillation), ``sigma_final``, ``t_change``, ``ramp_duration``, ``cycles``,
+    ``amplitude``, ``angular_frequency``. ``checkpoint_time``: checkpoint every this time.
+
+{doc}
+    """
+    return _dem("stress", output, resume, force, observer, sigma=sigma, drive=drive, sigma_final=sigma_final,
+                t_change=t_change, ramp_duration=ramp_duration, cycles=cycles, amplitude=amplitude,
+                angular_frequency=angular_frequency, t_end=t_end, layer=layer, wall_mass=wall_mass,
+                feedback_time=feedback_time, initial_rate=initial_rate, particles=particles, phi=phi, seed=seed,
+                input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
+                threads=threads, sample_every=sample_every, blocks=blocks, checkpoint_every=checkpoint_time,
+                fields_every=fields_every, field_bins=field_bins, map_cells=map_cells)
+
+
+for _f in (dem_shear, dem_flowcurve, dem_stress):
+    _f.__doc__ = _f.__doc__.replace("{doc}", _DEM_DOC)
+
+
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
               bc: str = "walls", length: Optional[float] = None, plate_mass: float = 0.0,
               k_points: int = 0, k_max: float = 0.0, **model_kwargs: Any) -> dict:
@@ -440,4 +558,5 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
-           "fit_flowcurve", "fit_gamma", "FitError"]
+           "fit_flowcurve", "fit_gamma", "FitError",
+           "dem_shear", "dem_flowcurve", "dem_stress"]

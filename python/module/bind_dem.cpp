@@ -1,0 +1,208 @@
+// rheochaos.dem_shear, dem_stress, dem_flowcurve: the `dem shear`, `dem stress` and `dem
+// flowcurve` commands — recording::run_recorded (the CLI's files, checkpoints and resume with a
+// directory) with the GIL released; the dict is the command's --json (reports::to_json of the
+// DemSummary) plus the samples as NumPy arrays.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fstream>
+#include <optional>
+
+#include "bindings.hpp"
+#include "json_to_python.hpp"
+#include "numpy_arrays.hpp"
+#include "python_callbacks.hpp"
+#include "rheochaos/recording/dem_files.hpp"
+#include "rheochaos/recording/dem_recorded_run.hpp"
+#include "rheochaos/reports/dem_reports.hpp"
+
+namespace py = pybind11;
+
+namespace rheochaos::python {
+namespace {
+
+namespace rec = rheochaos::recording;
+
+// The commands' flags (long names with _), with their defaults: the library's, except 2000
+// particles and, for `dem stress`, walls (feedback_time 0) as in the CLI.
+struct DemArgs {
+  DemArgs() {
+    system.packing.particles = 2000;
+    stress_feedback.feedback_time = 0.0;
+  }
+  dem::SystemSettings system;
+  dem::NumericsSettings numerics;
+  dem::OutputSchedule output;
+  double k = 1.0, eta = 1.0;
+  std::string input;
+  int blocks = 10, field_bins = 16, map_cells = 0;
+  dem::ShearProtocol shear;
+  dem::RateScan rates;
+  dem::StressScan stresses;
+  std::string drive_kind = "constant";
+  base::Drive drive = base::Drive::constant(0.01);
+  dem::WallsProtocol walls;
+  dem::FeedbackProtocol stress_feedback;
+
+  template <class P>
+  dem::Run<P> make_run(P protocol) const {  // as the CLI's make_run
+    dem::Run<P> run{system, numerics, std::move(protocol), output, std::nullopt};
+    run.system.contact.k_n = run.system.contact.k_t = k;
+    run.system.contact.eta_n = run.system.contact.eta_t = eta;
+    run.system.packing.skin = run.numerics.skin;
+    if (!input.empty()) run.system.configuration = rec::read_configuration(input);
+    run.protocol.blocks = blocks;
+    return run;
+  }
+};
+
+// The samples as columns, and the Python observer.
+struct SampleObserver final : dem::Observer {
+  explicit SampleObserver(PythonCallbacks& c) : callbacks(c) {}
+  static constexpr const char* names[] = {"step", "time", "strain", "gamma_dot", "wall_velocity", "wall_displacement",
+                                          "sigma_imposed", "sigma_xy", "sigma_xy_contact", "pressure", "coordination",
+                                          "sliding_fraction", "point"};
+  void on_sample(const dem::Simulation&, const dem::Sample& s) override {
+    const double v[] = {static_cast<double>(s.step), s.time, s.strain, s.gamma_dot, s.wall_velocity,
+                        s.wall_displacement, s.sigma_imposed, s.sigma_xy, s.sigma_xy_contact, s.pressure,
+                        s.coordination, s.sliding_fraction, static_cast<double>(point)};
+    for (std::size_t i = 0; i < std::size(names); ++i) columns[i].push_back(v[i]);
+    callbacks.call([&v] {
+      py::dict d;
+      for (std::size_t i = 0; i < std::size(names); ++i) d[names[i]] = v[i];
+      return d;
+    });
+  }
+  void on_point(const dem::SteadyState&, std::size_t index) override { point = index + 1; }
+  PythonCallbacks& callbacks;
+  std::size_t point = 0;
+  std::vector<double> columns[std::size(names)];
+};
+
+template <class P>
+py::dict run_protocol(const DemArgs& a, const dem::Run<P>& run, const std::string& command, const std::string& output,
+                      bool resume, bool force, py::object observer) {
+  rec::DemOutputSettings out{output, resume, a.field_bins, a.map_cells, {{"command", "dem " + command}}};
+  out.force = force;
+  if (!a.input.empty()) out.metadata.emplace_back("input", a.input);
+  PythonCallbacks callbacks(std::move(observer));
+  SampleObserver samples(callbacks);
+  std::optional<rec::DemRecordedRun> r;
+  {
+    py::gil_scoped_release release;
+    r = rec::run_recorded(run, out, {&samples}, callbacks.stop_flag());
+  }
+  const auto j = reports::to_json(r->summary);
+  if (!output.empty()) std::ofstream(std::filesystem::path(output) / "summary.json") << j.dump(2) << '\n';  // as the CLI
+  auto result = to_python(j).cast<py::dict>();
+  py::dict series;
+  for (std::size_t i = 0; i < std::size(SampleObserver::names); ++i) {
+    series[SampleObserver::names[i]] = to_numpy(std::move(samples.columns[i]));
+  }
+  result["series"] = series;
+  result["warnings"] = r->summary.warnings;
+  result["checkpoint"] = r->checkpoint ? py::object(py::str(r->checkpoint->string())) : py::none();
+  result["interrupt"] = callbacks.exception();
+  return result;
+}
+
+}  // namespace
+
+void bind_dem(py::module_& m) {
+  py::class_<DemArgs>(m, "DemArgs", "The dem commands' flags (see rheochaos.dem_shear).")
+      .def(py::init<>())
+      .def_readwrite("k", &DemArgs::k)
+      .def_readwrite("eta", &DemArgs::eta)
+      .def_property("mu", [](const DemArgs& a) { return a.system.contact.mu; },
+                    [](DemArgs& a, double v) { a.system.contact.mu = v; })
+      .def_property("clip_attractive", [](const DemArgs& a) { return a.system.contact.clip_attractive; },
+                    [](DemArgs& a, bool v) { a.system.contact.clip_attractive = v; })
+      .def_property("particles", [](const DemArgs& a) { return a.system.packing.particles; },
+                    [](DemArgs& a, std::size_t v) { a.system.packing.particles = v; })
+      .def_property("phi", [](const DemArgs& a) { return a.system.packing.phi; },
+                    [](DemArgs& a, double v) { a.system.packing.phi = v; })
+      .def_property("seed", [](const DemArgs& a) { return a.system.packing.seed; },
+                    [](DemArgs& a, std::uint64_t v) { a.system.packing.seed = v; })
+      .def_property("dt", [](const DemArgs& a) { return a.numerics.dt; }, [](DemArgs& a, double v) { a.numerics.dt = v; })
+      .def_property("skin", [](const DemArgs& a) { return a.numerics.skin; },
+                    [](DemArgs& a, double v) { a.numerics.skin = v; })
+      .def_property("threads", [](const DemArgs& a) { return a.numerics.threads; },
+                    [](DemArgs& a, int v) { a.numerics.threads = v; })
+      .def_readwrite("input", &DemArgs::input)
+      .def_property("sample_every", [](const DemArgs& a) { return a.output.sample_every; },
+                    [](DemArgs& a, std::uint64_t v) { a.output.sample_every = v; })
+      .def_property("checkpoint_every", [](const DemArgs& a) { return a.output.checkpoint_every; },
+                    [](DemArgs& a, double v) { a.output.checkpoint_every = v; })
+      .def_property("fields_every", [](const DemArgs& a) { return a.output.fields_every; },
+                    [](DemArgs& a, double v) { a.output.fields_every = v; })
+      .def_readwrite("blocks", &DemArgs::blocks)
+      .def_readwrite("field_bins", &DemArgs::field_bins)
+      .def_readwrite("map_cells", &DemArgs::map_cells)
+      // dem shear
+      .def_property("rate", [](const DemArgs& a) { return a.shear.rate; }, [](DemArgs& a, double v) { a.shear.rate = v; })
+      .def_property("shear_strain", [](const DemArgs& a) { return a.shear.strain; },
+                    [](DemArgs& a, double v) { a.shear.strain = v; })
+      .def_property("shear_transient", [](const DemArgs& a) { return a.shear.transient_strain; },
+                    [](DemArgs& a, double v) { a.shear.transient_strain = v; })
+      // dem flowcurve
+      .def_property("rates", [](const DemArgs& a) { return a.rates.rates; },
+                    [](DemArgs& a, std::vector<double> v) { a.rates.rates = std::move(v); })
+      .def_property("scan_strain", [](const DemArgs& a) { return a.rates.strain; },
+                    [](DemArgs& a, double v) { a.rates.strain = v; })
+      .def_property("scan_transient", [](const DemArgs& a) { return a.rates.transient_strain; },
+                    [](DemArgs& a, double v) { a.rates.transient_strain = v; })
+      .def_property("sigmas", [](const DemArgs& a) { return a.stresses.sigmas; },
+                    [](DemArgs& a, std::vector<double> v) { a.stresses.sigmas = std::move(v); })
+      .def_property("scan_feedback_time", [](const DemArgs& a) { return a.stresses.feedback_time; },
+                    [](DemArgs& a, double v) { a.stresses.feedback_time = v; })
+      .def_property("time_per_point", [](const DemArgs& a) { return a.stresses.time_per_point; },
+                    [](DemArgs& a, double v) { a.stresses.time_per_point = v; })
+      .def_property("scan_initial_rate", [](const DemArgs& a) { return a.stresses.initial_rate; },
+                    [](DemArgs& a, double v) { a.stresses.initial_rate = v; })
+      // dem stress
+      .def_property("sigma", [](const DemArgs& a) { return a.drive.value; }, [](DemArgs& a, double v) { a.drive.value = v; })
+      .def_readwrite("drive", &DemArgs::drive_kind)
+      .def_property("sigma_final", [](const DemArgs& a) { return a.drive.final_value; },
+                    [](DemArgs& a, double v) { a.drive.final_value = v; })
+      .def_property("t_change", [](const DemArgs& a) { return a.drive.t_change; },
+                    [](DemArgs& a, double v) { a.drive.t_change = v; })
+      .def_property("ramp_duration", [](const DemArgs& a) { return a.drive.duration; },
+                    [](DemArgs& a, double v) { a.drive.duration = v; })
+      .def_property("cycles", [](const DemArgs& a) { return a.drive.cycles; }, [](DemArgs& a, int v) { a.drive.cycles = v; })
+      .def_property("amplitude", [](const DemArgs& a) { return a.drive.amplitude; },
+                    [](DemArgs& a, double v) { a.drive.amplitude = v; })
+      .def_property("angular_frequency", [](const DemArgs& a) { return a.drive.angular_frequency; },
+                    [](DemArgs& a, double v) { a.drive.angular_frequency = v; })
+      .def_property("t_end", [](const DemArgs& a) { return a.walls.t_end; }, [](DemArgs& a, double v) { a.walls.t_end = v; })
+      .def_property("layer", [](const DemArgs& a) { return a.walls.layer; }, [](DemArgs& a, double v) { a.walls.layer = v; })
+      .def_property("wall_mass", [](const DemArgs& a) { return a.walls.wall_mass; },
+                    [](DemArgs& a, double v) { a.walls.wall_mass = v; })
+      .def_property("feedback_time", [](const DemArgs& a) { return a.stress_feedback.feedback_time; },
+                    [](DemArgs& a, double v) { a.stress_feedback.feedback_time = v; })
+      .def_property("initial_rate", [](const DemArgs& a) { return a.stress_feedback.initial_rate; },
+                    [](DemArgs& a, double v) { a.stress_feedback.initial_rate = v; });
+
+  m.def(
+      "_dem",
+      [](const std::string& command, const DemArgs& a, const std::string& output, bool resume, bool force,
+         py::object observer) {
+        if (command == "shear") return run_protocol(a, a.make_run(a.shear), command, output, resume, force, observer);
+        if (command == "flowcurve") {
+          if (!a.stresses.sigmas.empty()) return run_protocol(a, a.make_run(a.stresses), command, output, resume, force, observer);
+          return run_protocol(a, a.make_run(a.rates), command, output, resume, force, observer);
+        }
+        if (command == "stress") {  // as the CLI's run_stress
+          auto walls = a.walls;
+          auto feedback = a.stress_feedback;
+          walls.sigma = feedback.sigma = a.drive;
+          walls.sigma.kind = feedback.sigma.kind = base::parse_drive_kind(a.drive_kind);
+          feedback.t_end = walls.t_end;
+          if (feedback.feedback_time > 0.0) return run_protocol(a, a.make_run(feedback), command, output, resume, force, observer);
+          return run_protocol(a, a.make_run(walls), command, output, resume, force, observer);
+        }
+        throw std::invalid_argument("dem command '" + command + "' is not shear | flowcurve | stress");
+      },
+      py::arg("command"), py::arg("args"), py::arg("output"), py::arg("resume"), py::arg("force"), py::arg("observer"));
+}
+
+}  // namespace rheochaos::python

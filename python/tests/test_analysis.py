@@ -1,0 +1,150 @@
+"""lyapunov, classify, fit_flowcurve, fit_gamma: the commands' --json from Python."""
+import math
+
+import numpy as np
+import pytest
+
+import rheochaos
+from conftest import assert_same, cli_fields
+
+RUN = dict(points=30, transient=20.0, t_max=60.0)
+RUN_FLAGS = ["--points", "30", "--transient", "20", "--t-max", "60"]
+
+
+def test_lyapunov_is_the_cli_json(cli):
+    py = rheochaos.lyapunov(sigma=0.15, exponents=2, **RUN)
+    ref = cli("lyapunov", "--sigma", "0.15", "--exponents", "2", *RUN_FLAGS)
+    assert_same(*cli_fields(py, ref))
+    assert len(py["lambda"]) == 2 and py["phi"] == 0.7975
+
+
+def test_lyapunov_of_the_lorenz_system_is_the_cli_json(cli):
+    py = rheochaos.lyapunov(system="lorenz", exponents=3, transient=10.0, t_max=40.0)
+    ref = cli("lyapunov", "--system", "lorenz", "--exponents", "3", "--transient", "10", "--t-max", "40")
+    assert_same(*cli_fields(py, ref))
+    assert py["lambda"][0] > 0.5  # lambda_1 = 0.906 for the classic parameters
+
+
+def test_classify_is_the_cli_json(cli):
+    py = rheochaos.classify(t_min=30.0, **RUN)
+    ref = cli("classify", "--t-min", "30", *RUN_FLAGS)
+    assert_same(*cli_fields(py, ref))
+    assert py["class"] == "periodic"
+    assert py["mean_gdot_series"].size == py["samples"]
+    assert math.isclose(py["mean_gdot_series"].mean(), py["mean_gdot"], rel_tol=1e-9)
+
+
+def test_lyapunov_observer_and_keyboard_interrupt():
+    seen = []
+
+    def observer(p):
+        seen.append(p["t"])
+        if len(seen) == 3:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt) as info:
+        rheochaos.lyapunov(observer=observer, **RUN)
+    r = info.value.result
+    assert r["stopped"] is True and r["t_end"] == pytest.approx(seen[-1])
+    assert len(seen) == 3
+
+
+@pytest.mark.parametrize("kwargs,named", [(dict(exponents=0), "exponents"), (dict(blocks=1), "blocks"),
+                                          (dict(t_max=math.nan), "t_max|time"), (dict(system="henon"), "henon"),
+                                          (dict(points=1), "points")])
+def test_lyapunov_bad_input(kwargs, named):
+    with pytest.raises(ValueError, match=named):
+        rheochaos.lyapunov(**{**RUN, **kwargs})
+
+
+def test_lyapunov_wrong_types():
+    for kwargs in (dict(exponents=1.5), dict(transient="long"), dict(points=None)):
+        with pytest.raises(TypeError):
+            rheochaos.lyapunov(**{**RUN, **kwargs})
+
+
+def model_curves(phis=(0.77, 0.78, 0.785, 0.79)):
+    curves = []
+    for phi in phis:
+        rows = rheochaos.flowcurve(phi=phi, sigma_min=0.01, sigma_max=1.0, points=14)["rows"]
+        curves.append(dict(sigma=np.array([r["sigma"] for r in rows]), gdot=np.array([r["gdot"] for r in rows]),
+                           phi=phi))
+    return curves
+
+
+def write_curve(path, curve):
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(f"# phi: {curve['phi']}\nsigma,gdot\n")
+        for s, g in zip(curve["sigma"], curve["gdot"]):
+            f.write(f"{s!r},{g!r}\n")
+    return path
+
+
+def test_fit_flowcurve_recovers_the_model_and_is_the_cli_json(cli, tmp_path):
+    curves = model_curves()
+    files = [write_curve(tmp_path / f"c{k}.csv", c) for k, c in enumerate(curves)]
+    from_files = rheochaos.fit_flowcurve(files)
+    ref = cli("fit", "flowcurve", *map(str, files))
+    assert_same(*cli_fields(from_files, ref))
+    assert from_files["b"] == pytest.approx(1.0, rel=1e-6) and from_files["c"] == pytest.approx(1.0, rel=1e-6)
+    assert from_files["phi_eta"] == pytest.approx(0.819, rel=1e-4)  # the package's a(phi) law
+    from_arrays = rheochaos.fit_flowcurve(curves)
+    assert from_arrays["a"] == pytest.approx(from_files["a"], rel=1e-9)
+
+
+def test_fit_flowcurve_bad_data():
+    good = model_curves((0.78,))[0]
+    with pytest.raises(ValueError, match="sigma"):
+        rheochaos.fit_flowcurve({**good, "sigma": np.r_[good["sigma"][:-1], np.nan]})
+    with pytest.raises(ValueError, match="dimension"):
+        rheochaos.fit_flowcurve({**good, "gdot": np.ones((2, 7))})
+    with pytest.raises(ValueError):
+        rheochaos.fit_flowcurve({**good, "gdot": ["fast"] * 14})
+    with pytest.raises(ValueError, match="phi given"):
+        rheochaos.fit_flowcurve([good], phi=[0.7, 0.8])
+    with pytest.raises(ValueError, match="no flow curve"):
+        rheochaos.fit_flowcurve([])
+    with pytest.raises(ValueError, match="missing.csv"):
+        rheochaos.fit_flowcurve("missing.csv")
+    with pytest.raises(TypeError):
+        rheochaos.fit_flowcurve([None])
+    with pytest.raises(TypeError):
+        rheochaos.fit_flowcurve({**good, "speed": 1})
+
+
+def step_response(tmp_path):
+    """A model run after a stress step 0.3 -> 0.4 at phi = 0.78, Gamma = 0.03: stationary flow
+    at 0.3 (w = b sigma), driven at 0.4 (a profile file as the initial state)."""
+    profile = tmp_path / "before.csv"
+    with open(profile, "w", encoding="utf-8") as f:
+        f.write("sigma,w\n" + "0.3,0.3\n" * 17)
+    r = rheochaos.integrate(phi=0.78, sigma=0.4, length=1.0, points=17, initial=str(profile), perturbation="none",
+                            gamma=0.03, t_end=0.3, output_interval=0.01, rtol=1e-9, atol=1e-12,
+                            output=tmp_path / "step")
+    return r, tmp_path / "step" / "time_series.csv"
+
+
+def test_fit_gamma_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
+    run, series = step_response(tmp_path)
+    py = rheochaos.fit_gamma(series, phi=0.78, sigma_before=0.3, sigma=0.4, length=1.0, points=17)
+    ref = cli("fit", "gamma", str(series), "--phi", "0.78", "--sigma-before", "0.3", "--sigma", "0.4", "--length", "1",
+              "--points", "17")
+    assert_same(*cli_fields(py, ref), rel=1e-9)
+    assert py["gamma"] == pytest.approx(0.03, rel=1e-3)
+    arrays = rheochaos.fit_gamma(t=run["series"]["t"], gdot=run["series"]["mean_gdot"], phi=0.78, sigma_before=0.3,
+                                 sigma=0.4, length=1.0, points=17)
+    assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-9)
+
+
+def test_fit_gamma_bad_input():
+    t = np.linspace(0.01, 0.3, 30)
+    with pytest.raises(ValueError, match="flowing"):
+        rheochaos.fit_gamma(t=t, gdot=np.ones(30), phi=0.81, sigma_before=0.3, sigma=0.4)
+    with pytest.raises(ValueError, match="length"):
+        rheochaos.fit_gamma(t=t, gdot=np.ones(29), sigma_before=0.3, sigma=0.4)
+    with pytest.raises(ValueError, match="file or"):
+        rheochaos.fit_gamma(sigma_before=0.3, sigma=0.4)
+    with pytest.raises(TypeError):
+        rheochaos.fit_gamma(t=t, gdot=np.ones(30), sigma_before=None, sigma=0.4)
+    with pytest.raises(TypeError):
+        rheochaos.fit_gamma(t=t, gdot=np.ones(30), sigma_before=0.3, sigma=0.4, gamma=0.1)

@@ -24,11 +24,13 @@ namespace {
 namespace rec = rheochaos::recording;
 
 // The commands' flags (long names with _), with their defaults: the library's, except 2000
-// particles and, for `dem stress`, walls (feedback_time 0) as in the CLI.
+// particles, for `dem stress` walls (feedback_time 0) and for `dem flowcurve` a rate scan
+// unless sigmas are given, as in the CLI.
 struct DemArgs {
   DemArgs() {
     system.packing.particles = 2000;
     stress_feedback.feedback_time = 0.0;
+    stresses.sigmas.clear();  // a stress scan is asked for by giving them
   }
   dem::SystemSettings system;
   dem::NumericsSettings numerics;

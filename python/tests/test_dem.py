@@ -1,0 +1,88 @@
+"""dem_shear, dem_flowcurve, dem_stress: the dem commands' --json and files from Python."""
+import math
+import os
+
+import pytest
+
+import rheochaos
+from conftest import assert_same, cli_fields
+
+# Timing fields differ between any two runs.
+TIMING = ("wall_seconds", "particle_steps_per_s")
+SYSTEM = dict(particles=60, threads=1)
+SYSTEM_FLAGS = ["--particles", "60", "--threads", "1"]
+
+
+def test_shear_is_the_cli_json(cli):
+    py = rheochaos.dem_shear(rate=0.05, strain=0.3, transient=0.1, sample_every=5, blocks=4, **SYSTEM)
+    ref = cli("dem", "shear", "--rate", "0.05", "--strain", "0.3", "--transient", "0.1", "--sample-every", "5",
+              "--blocks", "4", *SYSTEM_FLAGS)
+    assert_same(*cli_fields(py, ref, ignore=TIMING))
+    s = py["series"]
+    assert s["time"].size == s["sigma_xy"].size > 10
+    assert s["strain"][-1] == pytest.approx(0.3, rel=1e-3)
+
+
+def test_rate_scan_is_the_cli_json(cli):
+    py = rheochaos.dem_flowcurve(rates=[0.02, 0.05], strain=0.15, transient=0.05, sample_every=5, blocks=4, **SYSTEM)
+    ref = cli("dem", "flowcurve", "--rates", "0.02", "--rates", "0.05", "--strain", "0.15", "--transient", "0.05",
+              "--sample-every", "5", "--blocks", "4", *SYSTEM_FLAGS)
+    py_points, ref_points = py.pop("points"), ref.pop("points")
+    assert_same(*cli_fields(py, ref, ignore=TIMING))
+    assert len(py_points) == len(ref_points) == 2
+    for a, b in zip(py_points, ref_points):
+        assert_same(*cli_fields(a, b, ignore=TIMING))
+    assert set(py["series"]["point"]) == {0.0, 1.0}
+
+
+def test_stress_is_the_cli_json(cli):
+    py = rheochaos.dem_stress(sigma=0.01, feedback_time=2.0, t_end=6.0, sample_every=5, blocks=4, **SYSTEM)
+    ref = cli("dem", "stress", "--sigma", "0.01", "--feedback-time", "2", "--t-end", "6", "--sample-every", "5",
+              "--blocks", "4", *SYSTEM_FLAGS)
+    assert_same(*cli_fields(py, ref, ignore=TIMING))
+
+
+def test_keyboard_interrupt_checkpoints_and_the_resume_is_bit_for_bit(cli, tmp_path):
+    args = dict(rate=0.05, strain=0.3, transient=0.1, sample_every=5, blocks=4, **SYSTEM)
+    whole = rheochaos.dem_shear(**args)
+    args["checkpoint_strain"] = 0.1
+    seen = []
+
+    def observer(sample):
+        seen.append(sample["strain"])
+        if len(seen) == 12:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt) as info:
+        rheochaos.dem_shear(output=tmp_path / "run", observer=observer, **args)
+    e = info.value
+    assert e.result["stopped"] is True and os.path.isfile(e.checkpoint)
+    resumed = rheochaos.dem_shear(output=tmp_path / "run", resume=True, **args)
+    assert resumed["resumed_from"] is not None and 0 < resumed["resumed_from"] < 0.3
+    assert resumed["state_hash"] == whole["state_hash"]  # the DEM resumes bit for bit
+    assert resumed["sigma_xy"] == whole["sigma_xy"]
+    for name in ("time_series.csv", "checkpoint.h5", "summary.json"):
+        assert (tmp_path / "run" / name).is_file(), name
+
+
+@pytest.mark.parametrize("call,kwargs,named", [
+    (rheochaos.dem_shear, dict(rate=0.0), "rate"),
+    (rheochaos.dem_shear, dict(dt=math.nan), "dt"),
+    (rheochaos.dem_shear, dict(phi=1.5), "phi"),
+    (rheochaos.dem_shear, dict(strain=0.1, transient=0.2), "transient"),
+    (rheochaos.dem_shear, dict(input="/no/such/configuration.txt"), "configuration.txt"),
+    (rheochaos.dem_stress, dict(drive="wobble"), "wobble"),
+    (rheochaos.dem_stress, dict(particles=40), "too small"),
+    (rheochaos.dem_flowcurve, dict(rates=[]), "rate"),
+    (rheochaos.dem_flowcurve, dict(rates=[0.01], sigmas=[0.01]), "not both"),
+    (rheochaos.dem_shear, dict(resume=True), "output"),
+])
+def test_bad_input_raises_value_error(call, kwargs, named):
+    with pytest.raises(ValueError, match=named):
+        call(**{"particles": 60, "threads": 1, **kwargs})
+
+
+@pytest.mark.parametrize("kwargs", [dict(particles=-5), dict(particles=2.5), dict(rate="fast"), dict(seed=-1), dict(observer=3)])
+def test_wrong_types_raise_type_error(kwargs):
+    with pytest.raises(TypeError):
+        rheochaos.dem_shear(**{"threads": 1, "strain": 0.05, "transient": 0.01, **kwargs})

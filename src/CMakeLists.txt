@@ -6,7 +6,7 @@
 #   model, numerics, ode, stability ← pde ← analysis   (runs and time series: spectra, peaks,
 #                                                      sampling, Lyapunov exponents, classification)
 #   base ← io          base, numerics ← dem          (apart from the model)
-#   dem, io, pde, stability ← recording  (files of runs and of the model commands)
+#   dem, io, pde, stability, analysis, fit ← recording  (files of runs, analyses and fits)
 #   stability, analysis, fit, recording ← reports   (JSON forms of results, for the CLI and Python)
 #   model, numerics, pde ← fit       (least squares, flow-curve and Γ fits; io readers joined in apps)
 #
@@ -20,6 +20,6 @@ add_subdirectory(pde)
 add_subdirectory(analysis)
 add_subdirectory(io)
 add_subdirectory(dem)
-add_subdirectory(recording)
 add_subdirectory(fit)
+add_subdirectory(recording)
 add_subdirectory(reports)

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include "rheochaos/base/validation.hpp"
+#include "rheochaos/io/output_directory.hpp"
 #include "rheochaos/version.hpp"
 
 namespace rheochaos::cli {
@@ -208,17 +209,22 @@ void add_common_options(CLI::App& app, CommonOptions& options) {
   app.add_option("--output", options.output_dir, "Write result files (CSV, PNG) into this directory");
 }
 
-std::filesystem::path prepare_output_dir(const std::string& dir) {
-  std::filesystem::path path(dir);
-  std::error_code error;
-  std::filesystem::create_directories(path, error);
-  if (error || !std::filesystem::is_directory(path)) {
-    throw std::runtime_error("cannot create output directory '" + dir + "'");
-  }
-  return path;
-}
+std::filesystem::path prepare_output_dir(const std::string& dir) { return io::create_output_directory(dir); }
 
 void print_json(const nlohmann::json& value) { std::cout << value.dump(2) << '\n'; }
+
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& value) {
+  std::ofstream out(path);
+  out << value.dump(2) << '\n';
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+void report_stop(const std::string& when, const std::optional<std::filesystem::path>& checkpoint) {
+  std::cerr << "rheochaos: stopped " << when << "; "
+            << (checkpoint ? "checkpoint written to " + checkpoint->string() + " (continue with --resume)"
+                           : "no --output: no checkpoint")
+            << '\n';
+}
 
 int print_result(const CommonOptions& common, const nlohmann::json& json, const std::string& text) {
   if (common.json) {
@@ -228,7 +234,6 @@ int print_result(const CommonOptions& common, const nlohmann::json& json, const 
   }
   return 0;
 }
-
 
 bool render_figure(const std::string& script, const std::filesystem::path& results_dir) {
   const char* python_env = std::getenv("RHEOCHAOS_PYTHON");

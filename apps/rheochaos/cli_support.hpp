@@ -69,6 +69,11 @@ CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector
 std::filesystem::path prepare_output_dir(const std::string& dir);
 
 void print_json(const nlohmann::json& value);
+// `value` as indented JSON into the file at `path` (a command's summary.json, fit.json, …).
+void write_json_file(const std::filesystem::path& path, const nlohmann::json& value);
+// "rheochaos: stopped WHEN; checkpoint written to FILE (continue with --resume)" on stderr, or
+// "no --output: no checkpoint".
+void report_stop(const std::string& when, const std::optional<std::filesystem::path>& checkpoint);
 // The result of a command: `json` with --json, else `text`, on stdout; returns 0.
 int print_result(const CommonOptions& common, const nlohmann::json& json, const std::string& text);
 using reports::number_or_null;

@@ -6,7 +6,6 @@
 // SIGINT/SIGTERM or --stop-after, with a checkpoint (continue with --resume).
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <type_traits>
@@ -130,7 +129,7 @@ struct CliObserver final : dem::Observer {
 // Warnings to stderr, DIR/summary.json, the summary as JSON (--json) or text.
 int report(const rec::DemSummary& summary, const json& j, const CommonOptions& common) {
   for (const auto& warning : summary.warnings) std::cerr << "rheochaos: warning: " << warning << '\n';
-  if (!common.output_dir.empty()) std::ofstream(common.output_dir + "/summary.json") << j.dump(2) << '\n';
+  if (!common.output_dir.empty()) write_json_file(std::filesystem::path(common.output_dir) / "summary.json", j);
   return print_result(common, j, summary.text);
 }
 
@@ -149,9 +148,7 @@ int run_protocol(const RunOptions& o, const dem::Run<P>& run, const std::string&
   cli.bar.finish();
   report(r.summary, reports::to_json(r.summary), o.common);
   if (r.outcome.status == dem::RunStatus::completed) return 0;
-  const std::string where = r.checkpoint ? "checkpoint written to " + r.checkpoint->string() + " (continue with --resume)"
-                                         : "no --output: no checkpoint";
-  std::cerr << "rheochaos: stopped " << r.summary.stopped_at << "; " << where << '\n';
+  report_stop(r.summary.stopped_at, r.checkpoint);
   return signals.exit_code();
 }
 

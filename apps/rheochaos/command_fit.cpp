@@ -1,16 +1,14 @@
 // rheochaos fit flowcurve FILE…: a(φ) per file with b, c shared, the a(φ) power law for three or
 // more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
 // rheochaos fit gamma FILE: Γ from a time series of the response to a stress step.
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
 #include "rheochaos/fit/fit_report.hpp"
+#include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
-#include "rheochaos/io/csv_writer.hpp"
-#include "rheochaos/io/flow_curve_reader.hpp"
-#include "rheochaos/io/time_series_writer.hpp"
+#include "rheochaos/reports/run_text.hpp"
 #include "model_options.hpp"
 #include "rheochaos/base/validation.hpp"
 
@@ -47,66 +45,15 @@ int run_gamma(const FitGammaOptions& o) {
   e.run.grid.points = o.points;
   e.run.problem.plate_mass = o.plate_mass;
   e.sigma_before = o.sigma_before;
-  std::vector<io::TimeSeriesRow> rows;
-  try {
-    rows = io::read_time_series(o.file);
-  } catch (const std::runtime_error& err) {
-    throw std::invalid_argument(err.what());
-  }
-  fit::StepResponseData data;
-  data.source = o.file;
-  for (const auto& r : rows) {
-    if (r.t > o.t_step) data.t.push_back(r.t - o.t_step), data.gdot.push_back(r.mean_gdot);
-  }
+  const auto data = recording::read_step_response(o.file, o.t_step);
   const fit::GammaFit result = fit::fit_gamma_step(data, e, o.settings);
   const auto j = reports::to_json(result, data);
-  if (!o.common.output_dir.empty()) std::ofstream(prepare_output_dir(o.common.output_dir) / "fit.json") << j.dump(2) << '\n';
+  if (!o.common.output_dir.empty()) write_json_file(prepare_output_dir(o.common.output_dir) / "fit.json", j);
   for (const auto& w : result.warnings) std::cerr << "rheochaos: warning: " << w << '\n';
-  if (o.common.json) {
-    print_json(j);
-  } else {
-    std::printf("Gamma = %.6g +- %.2g (profile interval [%.6g, %.6g]), chi2/dof = %.4g, %zu points, %zu integrations\n",
-                result.gamma.value, result.gamma.error, result.profile_lo, result.profile_hi, result.chi2_dof,
-                result.points, result.integrations);
-  }
+  print_result(o.common, j, reports::to_text(result));
   if (result.converged) return 0;
   std::cerr << "rheochaos: error: the Gamma fit did not converge: " << result.why << " (best point printed above)\n";
   return exit_failure;
-}
-
-fit::FlowCurveData load(const FitFlowCurveOptions& o, std::size_t k) {
-  io::FlowCurveTable table;
-  try {
-    table = io::read_flow_curve(o.files[k]);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());  // an unreadable or mismatched input file is bad input
-  }
-  fit::FlowCurveData d;
-  d.source = o.files[k];
-  d.phi = !o.phi.empty() ? o.phi[k] : table.phi.value_or(d.phi);
-  d.sigma = table.sigma;
-  d.gdot = table.rate;
-  if (!o.ignore_errors) {
-    d.sigma_err = table.sigma_err;
-    d.gdot_err = table.rate_err;
-  }
-  if (o.drop_unestimated) {
-    if (const auto n = d.drop_unestimated_errors()) {
-      std::cerr << "rheochaos: warning: " << d.source << ": dropped " << n << " point(s) whose error is nan\n";
-    }
-  }
-  return d;
-}
-
-void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
-                     const fit::FlowCurveFit& f) {
-  io::CsvWriter csv(path, {"set", "phi", "sigma", "gdot", "gdot_fit", "residual"}, io::provenance());
-  for (std::size_t k = 0; k < data.size(); ++k) {
-    for (std::size_t i = 0; i < data[k].size(); ++i) {
-      csv.write_row({static_cast<double>(k), data[k].phi, data[k].sigma[i], data[k].gdot[i], f.fitted[k][i],
-                     f.residuals[k][i]});
-    }
-  }
 }
 
 int run(const FitFlowCurveOptions& o) {
@@ -116,7 +63,13 @@ int run(const FitFlowCurveOptions& o) {
                                 std::to_string(o.files.size()) + " files (give it once per file, in order)");
   }
   std::vector<fit::FlowCurveData> data;
-  for (std::size_t k = 0; k < o.files.size(); ++k) data.push_back(load(o, k));
+  for (std::size_t k = 0; k < o.files.size(); ++k) {
+    recording::FlowCurveReading how{o.phi.empty() ? std::nullopt : std::optional(o.phi[k]), o.ignore_errors,
+                                    o.drop_unestimated};
+    std::size_t dropped = 0;
+    data.push_back(recording::read_flow_curve_data(o.files[k], how, &dropped));
+    if (dropped > 0) std::cerr << "rheochaos: warning: " << o.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
+  }
   const fit::FlowCurveFit flow = fit::fit_flow_curves(data);
   std::optional<fit::PowerLawFit> law;
   if (!o.no_law && data.size() >= 3 && flow.valid_model()) law = fit::fit_power_law(flow);
@@ -127,18 +80,14 @@ int run(const FitFlowCurveOptions& o) {
   const auto j = reports::to_json(flow, law ? &*law : nullptr, units);
   if (!o.common.output_dir.empty()) {
     const auto dir = prepare_output_dir(o.common.output_dir);
-    std::ofstream(dir / "fit.json") << j.dump(2) << '\n';
-    write_residuals(dir / "residuals.csv", data, flow);
+    write_json_file(dir / "fit.json", j);
+    recording::write_residuals(dir / "residuals.csv", data, flow);
     if (units && (law || data.size() == 1)) {
       std::ofstream(dir / "model.toml") << fit::model_file_text(flow, law ? &*law : nullptr, *units,
                                                                  {"rheochaos fit flowcurve: read with --config FILE"});
     }
   }
-  if (o.common.json) {
-    print_json(j);
-  } else {
-    std::cout << fit::report_text(flow, law ? &*law : nullptr, units);
-  }
+  print_result(o.common, j, fit::report_text(flow, law ? &*law : nullptr, units));
   if (!flow.valid_model()) {
     std::cerr << "rheochaos: error: " << (flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + flow.why)
               << " (best point printed above)\n";

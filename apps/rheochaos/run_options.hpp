@@ -1,10 +1,9 @@
 #pragma once
-// The flags that define one model run — physics, initial state, grid, tolerances — shared by
-// the commands that integrate the model as a step of their own (lyapunov, classify), with
-// `integrate`'s names and defaults.
+// The flags that define one model run — physics, initial state, grid, solver — bound straight
+// to a pde::Run, with one set of names and defaults for every command that integrates the
+// model (integrate, lyapunov, classify, sweep). Names are parsed by the library in build().
 #include <CLI/CLI.hpp>
 
-#include <cstdint>
 #include <string>
 
 #include "model_options.hpp"
@@ -15,31 +14,26 @@ namespace rheochaos::cli {
 
 struct RunOptions {
   ModelOptions model;
-  double phi = 0.7975;
-  double sigma = 0.17;
-  std::string bc = "walls";
-  double plate_mass = 1.0;
-  double rate = std::nan("");
-  double length = 10.0;
-  int points = 200;
-  std::string scheme = "fd2";
-  double rtol = 1e-6;
-  double atol = 1e-9;
-  double max_step = 0.0;
-  std::string initial = "flow";  // flow | jammed
+  pde::Run run;  // numbers go straight in
+  std::string scheme = "fd2", bc = "walls", integrator = "cvode", linear_solver = "auto";
+  std::string initial = "flow";  // flow | jammed | FILE (a profile: fields.h5 or a table)
   std::string perturbation = "random";
-  double amplitude = 1e-3;
-  int mode = 1;
-  std::uint64_t seed = 1;
 
-  // Validated settings (t_end and the output schedule are the caller's); throws
-  // std::invalid_argument naming the flag.
+  // Validated run (a profile FILE is read here); throws std::invalid_argument naming the flag.
   [[nodiscard]] pde::Run build() const;
 };
 
+// The "Run" and "Numerics" groups (not --t-end and the output schedule: the caller's).
 void add_run_options(CLI::App& app, RunOptions& options);
 
 // --transient, --t-max, --t-min, --tolerance, --absolute-tolerance, --qr-interval, --blocks.
 void add_lyapunov_options(CLI::App& app, analysis::LyapunovSettings& settings);
+
+// --progress auto|always|never into `mode`, in `group`.
+void add_progress_option(CLI::App& app, std::string& mode, const std::string& group);
+
+// Every option of `app` takes the last of repeated values, so that a base command line can be
+// refined by appending flags.
+void take_last_values(CLI::App& app);
 
 }  // namespace rheochaos::cli

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace rheochaos::io {
 namespace {
@@ -49,6 +50,13 @@ std::string format_progress(double t, double t_start, double t_end, double rate,
   text += has_rate ? "  rate " + general(rate) + " /s" : "  rate --";
   text += "  ETA " + (has_rate ? format_duration(std::max(t_end - t, 0.0) / rate) : std::string("--"));
   return text;
+}
+
+ProgressBar::Mode ProgressBar::parse_mode(std::string_view name) {
+  if (name == "auto") return Mode::automatic;
+  if (name == "always") return Mode::always;
+  if (name == "never") return Mode::never;
+  throw std::invalid_argument("progress '" + std::string(name) + "' is none of auto, always, never");
 }
 
 ProgressBar::ProgressBar(double t_start, double t_end, std::FILE* stream, Mode mode, double min_interval)

@@ -2,6 +2,8 @@
 
 #include <map>
 
+#include "rheochaos/io/output_directory.hpp"
+
 namespace rheochaos::io {
 
 std::vector<std::string> parameter_differences(const Metadata& there_list, const Metadata& here_list) {
@@ -71,11 +73,8 @@ RunDirectory::RunDirectory(std::filesystem::path directory, StartMode mode, Meta
 
 void RunDirectory::create() const {
   if (!enabled()) return;
+  create_output_directory(directory_);
   std::error_code error;
-  std::filesystem::create_directories(directory_, error);
-  if (error || !std::filesystem::is_directory(directory_)) {
-    throw std::runtime_error("cannot create output directory '" + directory_.string() + "'");
-  }
   if (mode_ == StartMode::resume) return;
   for (const auto& name : run_files_) std::filesystem::remove(file(name), error);
 }

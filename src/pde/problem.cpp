@@ -104,6 +104,22 @@ void Problem::validate_over(double t_start, double t_end) const {
   }
 }
 
+PerturbationKind parse_perturbation_kind(std::string_view name) {
+  for (const auto kind : {PerturbationKind::none, PerturbationKind::random, PerturbationKind::mode}) {
+    if (name == to_string(kind)) return kind;
+  }
+  throw std::invalid_argument("perturbation '" + std::string(name) + "' is none of none, random, mode");
+}
+
+std::string_view to_string(PerturbationKind kind) {
+  switch (kind) {
+    case PerturbationKind::none: return "none";
+    case PerturbationKind::random: return "random";
+    case PerturbationKind::mode: return "mode";
+  }
+  return "?";
+}
+
 std::vector<double> initial_state(const Problem& problem, const SemiDiscreteSystem& system, double t_start) {
   const Discretisation& g = system.discretisation();
   const model::FlowCurve& fc = system.flow_curve();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "rheochaos/base/validation.hpp"
+#include "rheochaos/io/output_directory.hpp"
 #include "rheochaos/recording/dem_time_series.hpp"
 
 namespace rheochaos::recording {
@@ -80,9 +81,7 @@ LammpsExportFiles export_lammps_files(const std::filesystem::path& dir, const de
                                request.strain,   request.thermo_every, "data.dem",    title};
     deck = dem::export_lammps(pk.particles, pk.box, ls);
   }
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) throw std::runtime_error("cannot create output directory '" + dir.string() + "'");
+  io::create_output_directory(dir);
   write_lammps_deck(dir, deck);
   files.data = dir / "data.dem";
   files.input = dir / "in.dem";

@@ -17,15 +17,6 @@ namespace {
 using base::format_value;
 using Clock = std::chrono::steady_clock;
 
-std::string to_string(pde::PerturbationKind k) {
-  switch (k) {
-    case pde::PerturbationKind::none: return "none";
-    case pde::PerturbationKind::random: return "random";
-    case pde::PerturbationKind::mode: return "mode";
-  }
-  return "none";
-}
-
 std::string initial_text(const pde::InitialCondition& initial) {
   switch (initial.state) {
     case pde::InitialState::stationary_flow: return "flow";
@@ -77,7 +68,7 @@ io::Metadata run_parameters(const pde::Run& run) {
                    {"max_step", format_value(run.solver.max_step)},
                    {"t_start", format_value(run.output.t_start)},
                    {"output_interval", format_value(run.output.interval)},
-                   {"perturbation", to_string(perturbation.kind)},
+                   {"perturbation", std::string(pde::to_string(perturbation.kind))},
                    {"amplitude", format_value(perturbation.amplitude)},
                    {"seed", std::to_string(perturbation.seed)},
                    {"mode", std::to_string(perturbation.mode)},

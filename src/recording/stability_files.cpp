@@ -6,6 +6,7 @@
 
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/io/csv_writer.hpp"
+#include "rheochaos/io/output_directory.hpp"
 
 namespace rheochaos::recording {
 namespace {
@@ -20,14 +21,7 @@ io::Metadata metadata(const char* command, const model::ModelParameters& params,
   return meta;
 }
 
-std::filesystem::path directory(const std::filesystem::path& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    throw std::runtime_error("cannot create output directory '" + dir.string() + "'");
-  }
-  return dir;
-}
+std::filesystem::path directory(const std::filesystem::path& dir) { return io::create_output_directory(dir); }
 
 double lo_or_nan(const std::optional<base::Interval>& i) { return i ? i->lo : std::nan(""); }
 double hi_or_nan(const std::optional<base::Interval>& i) { return i ? i->hi : std::nan(""); }

@@ -2,5 +2,5 @@
 # module, so both faces use one set of field names.
 rheochaos_add_module(reports DEPENDS stability analysis fit recording
   SOURCES json_values.cpp stability_reports.cpp stability_text.cpp spectrum_reports.cpp run_reports.cpp
-          lyapunov_report.cpp classification_report.cpp fit_reports.cpp dem_reports.cpp
+          lyapunov_report.cpp classification_report.cpp fit_reports.cpp dem_reports.cpp run_text.cpp
   PUBLIC_LIBS nlohmann_json::nlohmann_json)

@@ -31,4 +31,12 @@ nlohmann::json to_json(const pde::Run& run, const recording::RecordedRun& result
           {"parameter_fingerprint", result.record.parameter_fingerprint}};
 }
 
+nlohmann::json run_parameters(const pde::Run& run) {
+  return {{"phi", run.problem.phi},
+          {"sigma", run.problem.drive.value},
+          {"gamma", run.problem.model.Gamma},
+          {"length", run.grid.length},
+          {"points", run.grid.points}};
+}
+
 }  // namespace rheochaos::reports

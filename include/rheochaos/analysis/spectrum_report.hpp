@@ -24,6 +24,12 @@ enum class SpectrumMethod {
 [[nodiscard]] std::string_view to_string(SpectrumMethod method);
 [[nodiscard]] SpectrumMethod parse_spectrum_method(std::string_view name);
 
+// Where a series came from, as reports and files name it.
+struct SeriesSource {
+  std::string file;    // empty: not from a file
+  std::string column;  // the analysed column
+};
+
 struct SpectrumSettings {
   SpectrumMethod method = SpectrumMethod::periodogram;
   // Window, detrending (all methods but autocorrelation), segments and averaging (welch);

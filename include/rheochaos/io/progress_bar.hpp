@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace rheochaos::io {
 
@@ -23,6 +24,8 @@ class ProgressBar {
   // t_start: simulated time at which this process starts (a resumed run starts later).
   ProgressBar(double t_start, double t_end, std::FILE* stream = stderr, Mode mode = Mode::automatic,
               double min_interval = 0.2);
+  // "auto" | "always" | "never"; throws std::invalid_argument naming the text otherwise.
+  [[nodiscard]] static Mode parse_mode(std::string_view name);
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
   ~ProgressBar();  // finish()

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "rheochaos/base/drive.hpp"
@@ -28,6 +29,10 @@ enum class PerturbationKind {
            //   walls sin(mπy/L) (m ≥ 1); top and plate (M → 0 limit shape) cos((m−½)πy/L)
            //   (m ≥ 1); rate cos(2πmy/L) (m ≥ 1)
 };
+
+// "none" | "random" | "mode"; throws std::invalid_argument naming the text otherwise.
+[[nodiscard]] PerturbationKind parse_perturbation_kind(std::string_view name);
+[[nodiscard]] std::string_view to_string(PerturbationKind kind);
 
 struct Perturbation {
   PerturbationKind kind = PerturbationKind::random;

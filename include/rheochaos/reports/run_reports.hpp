@@ -12,5 +12,8 @@
 namespace rheochaos::reports {
 
 [[nodiscard]] nlohmann::json to_json(const pde::Run& run, const recording::RecordedRun& result);
+// The run's parameters that the analysis commands (lyapunov, classify) report beside their
+// results: phi, sigma, gamma, length, points.
+[[nodiscard]] nlohmann::json run_parameters(const pde::Run& run);
 
 }  // namespace rheochaos::reports

@@ -9,11 +9,7 @@
 
 namespace rheochaos::reports {
 
-// Where the series came from, as the report names it.
-struct SeriesSource {
-  std::string file;    // empty: not from a file (null in the JSON)
-  std::string column;  // the analysed column
-};
+using analysis::SeriesSource;
 
 [[nodiscard]] nlohmann::json to_json(const analysis::SpectrumReport& report, const analysis::UniformSeries& series,
                                      const analysis::SpectrumSettings& settings, const SeriesSource& source);

@@ -1,0 +1,36 @@
+#pragma once
+// The files of `rheochaos fit`: flow-curve data and step responses read into the fit's types,
+// and the residual table written (formats: notes/io-formats.md). Joins fit/ and io/.
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "rheochaos/fit/flow_curve_data.hpp"
+#include "rheochaos/fit/flow_curve_fit.hpp"
+#include "rheochaos/fit/gamma_fit.hpp"
+
+namespace rheochaos::recording {
+
+struct FlowCurveReading {
+  std::optional<double> phi;     // overrides the file's "# phi:" line
+  bool ignore_errors = false;    // unit weights (errors from the scatter)
+  bool drop_unestimated = false; // drop points whose error is NaN (too few samples for blocks)
+};
+
+// A flow-curve file (the DEM's flowcurve.csv or a CSV with sigma, gdot[, sigma_err, gdot_err]).
+// `dropped` (may be null) receives how many points drop_unestimated removed. Throws
+// std::invalid_argument naming the file for an unreadable or mismatched file.
+[[nodiscard]] fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const FlowCurveReading& how,
+                                                      std::size_t* dropped = nullptr);
+
+// The mean strain rate after a stress step at t_step from a time series (model or DEM
+// time_series.csv): the rows after t_step, with t measured from the step. Throws
+// std::invalid_argument naming the file if it cannot be read.
+[[nodiscard]] fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step);
+
+// residuals.csv: set, phi, sigma, gdot, gdot_fit, residual — one row per point of every set.
+void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
+                     const fit::FlowCurveFit& fit);
+
+}  // namespace rheochaos::recording

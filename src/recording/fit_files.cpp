@@ -1,0 +1,62 @@
+#include "rheochaos/recording/fit_files.hpp"
+
+#include <stdexcept>
+
+#include "rheochaos/io/csv_writer.hpp"
+#include "rheochaos/io/flow_curve_reader.hpp"
+#include "rheochaos/io/time_series_writer.hpp"
+
+namespace rheochaos::recording {
+
+fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const FlowCurveReading& how,
+                                        std::size_t* dropped) {
+  io::FlowCurveTable table;
+  try {
+    table = io::read_flow_curve(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());  // an unreadable or mismatched input file is bad input
+  }
+  fit::FlowCurveData d;
+  d.source = path.string();
+  d.phi = how.phi ? *how.phi : table.phi.value_or(d.phi);
+  d.sigma = std::move(table.sigma);
+  d.gdot = std::move(table.rate);
+  if (!how.ignore_errors) {
+    d.sigma_err = std::move(table.sigma_err);
+    d.gdot_err = std::move(table.rate_err);
+  }
+  const std::size_t n = how.drop_unestimated ? d.drop_unestimated_errors() : 0;
+  if (dropped) *dropped = n;
+  return d;
+}
+
+fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step) {
+  std::vector<io::TimeSeriesRow> rows;
+  try {
+    rows = io::read_time_series(path);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  fit::StepResponseData data;
+  data.source = path.string();
+  for (const auto& r : rows) {
+    if (r.t > t_step) {
+      data.t.push_back(r.t - t_step);
+      data.gdot.push_back(r.mean_gdot);
+    }
+  }
+  return data;
+}
+
+void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
+                     const fit::FlowCurveFit& f) {
+  io::CsvWriter csv(path, {"set", "phi", "sigma", "gdot", "gdot_fit", "residual"}, io::provenance());
+  for (std::size_t k = 0; k < data.size(); ++k) {
+    for (std::size_t i = 0; i < data[k].size(); ++i) {
+      csv.write_row({static_cast<double>(k), data[k].phi, data[k].sigma[i], data[k].gdot[i], f.fitted[k][i],
+                     f.residuals[k][i]});
+    }
+  }
+}
+
+}  // namespace rheochaos::recording

@@ -128,4 +128,7 @@ TEST(PdeSettings, NamesRoundTrip) {
   EXPECT_THROW((void)pde::parse_scheme("fd3"), std::invalid_argument);
   EXPECT_EQ(pde::parse_integrator("ida"), pde::IntegratorKind::ida);
   EXPECT_THROW((void)pde::parse_integrator("euler"), std::invalid_argument);
+  for (auto k : {pde::PerturbationKind::none, pde::PerturbationKind::random, pde::PerturbationKind::mode})
+    EXPECT_EQ(pde::parse_perturbation_kind(pde::to_string(k)), k);
+  EXPECT_THROW((void)pde::parse_perturbation_kind("noise"), std::invalid_argument);
 }

@@ -2,7 +2,7 @@
 // analysis::lyapunov_spectrum and analysis::classify_run on the run a RunSpec describes (or a
 // validation system), with the GIL released and the Python observer called after every QR
 // interval; the dicts are the commands' --json (reports/lyapunov_report.hpp,
-// classification_report.hpp, run_identity.hpp).
+// classification_report.hpp, and reports::run_parameters).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -17,7 +17,7 @@
 #include "rheochaos/analysis/test_systems.hpp"
 #include "rheochaos/reports/classification_report.hpp"
 #include "rheochaos/reports/lyapunov_report.hpp"
-#include "rheochaos/reports/run_identity.hpp"
+#include "rheochaos/reports/run_reports.hpp"
 #include "run_spec.hpp"
 
 namespace py = pybind11;
@@ -59,6 +59,11 @@ analysis::LyapunovObserver progress_observer(PythonCallbacks& callbacks) {
   };
 }
 
+nlohmann::json with_run_parameters(nlohmann::json report, const pde::Run& run) {
+  report.update(reports::run_parameters(run));  // as the commands: the run's phi, sigma, gamma, length, points
+  return report;
+}
+
 py::dict finish(const nlohmann::json& report, const PythonCallbacks& callbacks) {
   auto result = to_python(report).cast<py::dict>();
   result["interrupt"] = callbacks.exception();
@@ -97,7 +102,7 @@ void bind_analysis(py::module_& m) {
             py::gil_scoped_release release;
             r = analysis::lyapunov_spectrum(run, settings, progress_observer(callbacks), callbacks.stop_flag());
           }
-          report = reports::with_run_identity(reports::to_json(r), run);
+          report = with_run_parameters(reports::to_json(r), run);
         } else {
           const auto example = system == "lorenz" ? analysis::lorenz() : analysis::lorenz96(size, forcing);
           settings.integrator.rtol = spec.rtol;
@@ -130,7 +135,7 @@ void bind_analysis(py::module_& m) {
           py::gil_scoped_release release;
           r = analysis::classify_run(run, settings, progress_observer(callbacks), callbacks.stop_flag());
         }
-        auto result = finish(reports::with_run_identity(reports::to_json(*r), run), callbacks);
+        auto result = finish(with_run_parameters(reports::to_json(*r), run), callbacks);
         result["mean_gdot_series"] = to_numpy(std::move(r->mean_gdot_series));
         return result;
       },

@@ -9,17 +9,6 @@
 namespace py = pybind11;
 
 namespace rheochaos::python {
-namespace {
-
-pde::PerturbationKind parse_perturbation(const std::string& name) {
-  if (name == "random") return pde::PerturbationKind::random;
-  if (name == "mode") return pde::PerturbationKind::mode;
-  if (name == "none") return pde::PerturbationKind::none;
-  throw std::invalid_argument("perturbation '" + name + "' is not random | mode | none");
-}
-
-}  // namespace
-
 RunSpec::RunSpec() {
   const pde::Run run;
   const auto& p = run.problem;
@@ -72,7 +61,7 @@ pde::Run to_run(const model::ModelSpec& model, const RunSpec& s) {
   run.output.t_end = s.t_end;
   run.output.interval = s.output_interval;
   auto& perturbation = p.initial.perturbation;
-  perturbation.kind = parse_perturbation(s.perturbation);
+  perturbation.kind = pde::parse_perturbation_kind(s.perturbation);
   perturbation.amplitude = s.amplitude;
   perturbation.mode = s.mode;
   perturbation.seed = s.seed;

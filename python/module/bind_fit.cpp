@@ -1,5 +1,6 @@
 // rheochaos.fit_flowcurve and rheochaos.fit_gamma: the `fit flowcurve` and `fit gamma` commands
-// (fit::study_flow_curves, fit::fit_gamma_step) on files, as the CLI reads them, or arrays; the
+// (fit::study_flow_curves, fit::fit_gamma_step) on files, read as the CLI reads them
+// (recording/fit_files.hpp), or on arrays; the
 // dicts are the commands' --json (reports/fit_reports.hpp).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -11,8 +12,7 @@
 #include "numpy_arrays.hpp"
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
-#include "rheochaos/io/flow_curve_reader.hpp"
-#include "rheochaos/io/time_series_writer.hpp"
+#include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "run_spec.hpp"
 
@@ -35,29 +35,19 @@ struct CurveInput {
 };
 
 fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated, std::size_t& dropped) {
+  if (in.file) {  // as the CLI reads it
+    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated}, &dropped);
+  }
+  if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
   fit::FlowCurveData d;
-  if (in.file) {
-    io::FlowCurveTable table;
-    try {
-      table = io::read_flow_curve(*in.file);
-    } catch (const std::runtime_error& e) {
-      throw std::invalid_argument(e.what());
-    }
-    d.source = *in.file;
-    d.phi = table.phi.value_or(d.phi);
-    d.sigma = std::move(table.sigma);
-    d.gdot = std::move(table.rate);
-    d.sigma_err = std::move(table.sigma_err);
-    d.gdot_err = std::move(table.rate_err);
-  } else {
-    if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
-    d.sigma = values(in.sigma, "sigma");
-    d.gdot = values(in.gdot, "gdot");
+  d.source = "arrays";
+  d.sigma = values(in.sigma, "sigma");
+  d.gdot = values(in.gdot, "gdot");
+  if (!ignore_errors) {
     d.sigma_err = values(in.sigma_err, "sigma_err");
     d.gdot_err = values(in.gdot_err, "gdot_err");
   }
   if (in.phi) d.phi = *in.phi;
-  if (ignore_errors) d.sigma_err.clear(), d.gdot_err.clear();
   if (drop_unestimated) dropped += d.drop_unestimated_errors();
   return d;
 }
@@ -103,31 +93,21 @@ void bind_fit(py::module_& m) {
         e.run = to_run(model, spec);
         e.sigma_before = sigma_before;
         fit::StepResponseData data;
-        std::vector<double> times, rates, errors;
         if (file) {
           if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
-          std::vector<io::TimeSeriesRow> rows;
-          try {
-            rows = io::read_time_series(*file);
-          } catch (const std::runtime_error& err) {
-            throw std::invalid_argument(err.what());
-          }
-          data.source = *file;
-          for (const auto& r : rows) times.push_back(r.t), rates.push_back(r.mean_gdot);
+          data = recording::read_step_response(*file, t_step);
         } else {
           if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
-          times = values(t, "t");
-          rates = values(gdot, "gdot");
-          errors = values(gdot_err, "gdot_err");
+          const auto times = values(t, "t"), rates = values(gdot, "gdot"), errors = values(gdot_err, "gdot_err");
+          if (rates.size() != times.size()) throw std::invalid_argument("t and gdot differ in length");
           if (!errors.empty() && errors.size() != times.size()) throw std::invalid_argument("gdot_err and t differ in length");
           data.source = "arrays";
-        }
-        if (rates.size() != times.size()) throw std::invalid_argument("t and gdot differ in length");
-        for (std::size_t i = 0; i < times.size(); ++i) {  // as the CLI: the rows after the step, timed from it
-          if (times[i] > t_step) {
-            data.t.push_back(times[i] - t_step);
-            data.gdot.push_back(rates[i]);
-            if (!errors.empty()) data.gdot_err.push_back(errors[i]);
+          for (std::size_t i = 0; i < times.size(); ++i) {  // as read_step_response: after the step, timed from it
+            if (times[i] > t_step) {
+              data.t.push_back(times[i] - t_step);
+              data.gdot.push_back(rates[i]);
+              if (!errors.empty()) data.gdot_err.push_back(errors[i]);
+            }
           }
         }
         fit::GammaFitSettings settings;

@@ -189,20 +189,24 @@ def integrate(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate
         raise TypeError(f"observer must be callable, not {type(observer).__name__}")
     unknowns = resume_t = earlier_t = earlier_gdot = None
     if start_from is not None:
-        try:
-            state, earlier = start_from["state"], start_from.get("series", {})
-            unknowns, resume_t = state["unknowns"], float(state["t"])
-        except (KeyError, TypeError) as e:
-            raise TypeError("start_from must be a result of integrate (with 'state': t and unknowns)") from e
-        if "t" in earlier and "mean_gdot" in earlier:
-            earlier_t, earlier_gdot = earlier["t"], earlier["mean_gdot"]
+        state = start_from.get("state") if isinstance(start_from, dict) else None
+        if not isinstance(state, dict) or "unknowns" not in state or "t" not in state:
+            raise TypeError("start_from must be a result of integrate (a dict with 'state': t and unknowns)")
+        unknowns, resume_t = np.ascontiguousarray(state["unknowns"], dtype=float), float(state["t"])
+        earlier = start_from.get("series")
+        if isinstance(earlier, dict) and "t" in earlier and "mean_gdot" in earlier:
+            earlier_t = np.ascontiguousarray(earlier["t"], dtype=float)
+            earlier_gdot = np.ascontiguousarray(earlier["mean_gdot"], dtype=float)
     result = _core._integrate(model_spec, spec, "" if output is None else os.fspath(output), bool(resume),
                               bool(force), field_every, checkpoint_interval, fields, observer, unknowns,
                               0.0 if resume_t is None else resume_t, earlier_t, earlier_gdot)
-    if start_from is not None and earlier_t is not None:
-        keep = np.asarray(earlier_t) <= resume_t
-        result["series"] = {name: np.concatenate([np.asarray(start_from["series"][name])[keep], values])
-                            for name, values in result["series"].items() if name in start_from["series"]}
+    if earlier_t is not None:
+        keep = earlier_t <= resume_t
+        try:
+            result["series"] = {name: np.concatenate([np.asarray(earlier[name], dtype=float)[keep], values])
+                                for name, values in result["series"].items() if name in earlier}
+        except (IndexError, ValueError):  # an earlier series of another shape: this call's only
+            pass
     _raise_interrupt(result)
     if result["status"] == "failed":
         raise IntegrationError(result["failure"], result)

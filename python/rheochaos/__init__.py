@@ -5,6 +5,18 @@ Every function calls the same library entry points as the ``rheochaos`` command-
 keyword arguments are named like the command's flags (``--plate-mass`` -> ``plate_mass``) and it
 returns a dict with the fields of the command's ``--json`` output.
 
+    stability, flowcurve, phase_diagram     linear stability (stability, flowcurve, phase-diagram)
+    integrate                               a run of the model in time (integrate)
+    lyapunov, classify                      Lyapunov exponents, classification of a run
+    spectrum                                power spectrum of a time series (spectrum)
+    fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
+    dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
+
+Runs return their series and states as NumPy arrays too, take ``observer`` callables, release
+the GIL while they run and stop on Ctrl-C (KeyboardInterrupt, with the result reached attached
+as ``.result``; checkpointed where an ``output`` directory was given). A failed integration
+raises IntegrationError, a fit without a valid model FitError.
+
 Model keyword arguments, accepted by every function that uses the model (defaults in brackets):
     b [1], c [1], gamma [1e-3]      flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2,
                                     relaxation constant Gamma

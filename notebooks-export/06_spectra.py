@@ -31,6 +31,13 @@ sample_every = 5  # steps: a sample every 0.25
 started = time.monotonic()
 print("rheochaos", rheochaos.__version__, "| size:", "full" if full else "small")
 
+
+
+def fmt(value, spec):
+    """A number of a report, or — where the report has none (null)."""
+    return "—" if value is None else format(value, spec)
+
+
 # %%
 spectra = {}
 for sigma in sigmas:
@@ -40,10 +47,10 @@ for sigma in sigmas:
     s = r["series"]
     spectra[sigma] = rheochaos.spectrum(s["gamma_dot"], t=s["time"], t_min=t_min, method="welch",
                                         column="gamma_dot")
-    sp, bg = spectra[sigma], spectra[sigma]["background"]
-    exponent = "—" if bg is None or bg.get("exponent") is None else f"{bg['exponent']:.2f} +- {bg['exponent_error']:.2f}"
-    print(f"sigma = {sigma:g}: <gdot> = {r['mean_gdot']:.3e}; omega_peak = {sp['omega_peak']:.3g}, "
-          f"background exponent {exponent}; {len(sp['peaks'])} peaks  [{time.monotonic() - t0:.0f} s]")
+    sp, bg = spectra[sigma], spectra[sigma]["background"] or {}
+    print(f"sigma = {sigma:g}: <gdot> = {fmt(r['mean_gdot'], '.3e')}; omega_peak = {fmt(sp['omega_peak'], '.3g')}, "
+          f"background exponent {fmt(bg.get('exponent'), '.2f')} +- {fmt(bg.get('exponent_error'), '.2f')}; "
+          f"{len(sp['peaks'])} peaks; {sp['sampling_warning'] or 'sampling ok'}  [{time.monotonic() - t0:.0f} s]")
 
 # %%
 fig, ax = plt.subplots(figsize=(6.5, 6), constrained_layout=True)
@@ -53,8 +60,8 @@ for k, sigma in enumerate(sigmas):
     omega, c = sp["omega"][1:], sp["c"][1:]  # without omega = 0
     scale = shift / c.max()
     ax.loglog(omega, c * scale, lw=0.9, color=f"C{k}", label=f"σ = {sigma:g}")
-    bg = sp["background"]
-    if bg is not None and bg.get("exponent") is not None:
+    bg = sp["background"] or {}
+    if bg.get("exponent") is not None and bg.get("amplitude") is not None:
         w = omega[(omega >= bg["omega_min"]) & (omega <= bg["omega_max"])]
         ax.loglog(w, bg["amplitude"] * w ** -bg["exponent"] * scale, "--", color=f"C{k}", lw=0.8)
     shift *= 1e3
@@ -72,6 +79,14 @@ if full:  # the README's copy
 # The printed lines give, per stress, the dominant frequency, the exponent of the fitted
 # background C ∝ ω^−exponent and the number of peaks `rheochaos.spectrum` found above it
 # (`spectra[sigma]` holds the whole report: peaks, harmonics, the sampling check).
+#
+# What these runs show (full size): the fitted backgrounds are steeper than the paper's ω⁻² —
+# exponents from about 4.6 at σ = 0.001 down to about 3.1 at σ = 0.03 — and no line stands out
+# above them; the "peaks" found lie at the lowest resolved frequencies (ω ≈ 0.015, the slow
+# drift of each run), not at an oscillation. At σ = 0.001 and 0.003 the wall nearly stops
+# (⟨γ̇⟩ ≈ 10⁻⁶ over the second half). γ̇ here is the top wall's velocity over the gap, which the
+# wall's inertia smooths at high ω; the paper says neither which strain rate it transformed nor
+# its N and run lengths, so this notebook does not reproduce its Fig. 6.
 
 # %%
 print(f"run time {time.monotonic() - started:.1f} s")

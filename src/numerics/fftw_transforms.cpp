@@ -1,6 +1,7 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 #include <new>
@@ -111,6 +112,67 @@ void RealFft::inverse(std::span<const std::complex<double>> X, std::span<double>
   }
   fftw_execute(plans_->inverse->plan);  // c2r overwrites its input: hence the copy above
   std::copy(plans_->real.data, plans_->real.data + size(), x.begin());
+}
+
+// ---- SharedRealFft -------------------------------------------------------------------------
+struct SharedRealFft::Plans {
+  std::size_t n;
+  std::unique_ptr<FftwPlan> forward, inverse;
+};
+
+namespace {
+
+void require_aligned(const void* p, const char* what) {
+  if (reinterpret_cast<std::uintptr_t>(p) % SharedRealFft::alignment != 0) {
+    throw std::invalid_argument(std::string(what) + " is not aligned to " + std::to_string(SharedRealFft::alignment) +
+                                " bytes");
+  }
+}
+
+// An array with SharedRealFft's alignment (fftw_malloc aligns only to the SIMD width).
+template <class T>
+struct AlignedArray {
+  T* data;
+  explicit AlignedArray(std::size_t n)
+      : data(static_cast<T*>(::operator new(sizeof(T) * std::max<std::size_t>(n, 1),
+                                            std::align_val_t{SharedRealFft::alignment}))) {}
+  ~AlignedArray() { ::operator delete(data, std::align_val_t{SharedRealFft::alignment}); }
+  AlignedArray(const AlignedArray&) = delete;
+  AlignedArray& operator=(const AlignedArray&) = delete;
+};
+
+}  // namespace
+
+SharedRealFft::SharedRealFft(std::size_t n, PlannerEffort effort) : plans_(std::make_unique<Plans>()) {
+  const int n_int = checked_length(n, 1, "real FFT");
+  plans_->n = n;
+  // Planned on arrays of the promised alignment, so that every array with it may be used.
+  // FFTW_MEASURE overwrites the arrays while planning: they are scratch.
+  AlignedArray<double> real(n);
+  AlignedArray<fftw_complex> spectrum(n / 2 + 1);
+  const unsigned flags = planner_flags(effort);
+  plans_->forward = std::make_unique<FftwPlan>(fftw_plan_dft_r2c_1d(n_int, real.data, spectrum.data, flags),
+                                               "real FFT", n);
+  plans_->inverse = std::make_unique<FftwPlan>(fftw_plan_dft_c2r_1d(n_int, spectrum.data, real.data, flags),
+                                               "inverse real FFT", n);
+}
+SharedRealFft::~SharedRealFft() = default;
+SharedRealFft::SharedRealFft(SharedRealFft&&) noexcept = default;
+SharedRealFft& SharedRealFft::operator=(SharedRealFft&&) noexcept = default;
+
+std::size_t SharedRealFft::size() const { return plans_->n; }
+
+void SharedRealFft::forward(const double* x, std::complex<double>* X) const {
+  require_aligned(x, "real FFT input");
+  require_aligned(X, "real FFT output");
+  // r2c leaves its input intact (FFTW guarantees it for out-of-place r2c plans).
+  fftw_execute_dft_r2c(plans_->forward->plan, const_cast<double*>(x), reinterpret_cast<fftw_complex*>(X));
+}
+
+void SharedRealFft::inverse(std::complex<double>* X, double* x) const {
+  require_aligned(X, "inverse real FFT input");
+  require_aligned(x, "inverse real FFT output");
+  fftw_execute_dft_c2r(plans_->inverse->plan, reinterpret_cast<fftw_complex*>(X), x);
 }
 
 // ---- DctI ----------------------------------------------------------------------------------

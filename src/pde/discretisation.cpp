@@ -56,6 +56,20 @@ const Stencil& Discretisation::plate_acceleration() const {
   return plate_row_;
 }
 
+void Discretisation::fast_laplacian(const double* sigma, double* out) const {
+  if (!fourier_) {
+    throw std::logic_error("no fast second-derivative transform for the " + std::string(to_string(scheme())) +
+                           " scheme with the " + std::string(model::to_string(bc_)) + " boundary condition");
+  }
+  fourier_->apply(sigma, out);
+}
+
+void Discretisation::no_stencils() const {
+  throw std::logic_error("the periodic spectral grid of " + std::to_string(node_count()) +
+                         " nodes has no dense stencils (more than " + std::to_string(dense_stencil_limit) +
+                         "): only its FFT operator");
+}
+
 int intervals_for_points(BoundaryCondition bc, int points) {
   return bc == BoundaryCondition::periodic_rate ? points : points - 1;
 }
@@ -154,6 +168,9 @@ void Assembled::build() {
     case Scheme::fd4: build_fd4(raw); break;
     case Scheme::spectral: build_spectral(raw); break;
   }
+  if (scheme_ == Scheme::spectral && periodic()) fourier_ = std::make_shared<FourierSecondDerivative>(n, length_);
+  rows_.clear();
+  if (scheme_ == Scheme::spectral && periodic() && n > dense_stencil_limit) return;  // FFT only
   rows_.assign(nodes, Stencil{});
   for (int j = 0; j < nodes; ++j) {
     switch (kind_[j]) {
@@ -268,8 +285,14 @@ void Assembled::build_fd4(std::vector<RawRow>& raw) {
 void Assembled::build_spectral(std::vector<RawRow>& raw) {
   const int n = intervals_;
   if (periodic()) {
-    // Fourier collocation: circulant second-derivative matrix from the DFT of −κ².
+    // Fourier collocation: circulant second-derivative matrix from the DFT of −κ² (only up to
+    // dense_stencil_limit nodes; above it build() keeps the FFT operator alone).
     const double h = length_ / n;
+    for (int j = 0; j < n; ++j) {
+      y_[j] = j * h;
+      weights_[j] = h;
+    }
+    if (n > dense_stencil_limit) return;
     std::vector<double> column(n, 0.0);
     for (int d = 0; d < n; ++d) {
       double sum = 0.0;
@@ -280,11 +303,8 @@ void Assembled::build_spectral(std::vector<RawRow>& raw) {
       }
       column[d] = sum / n;
     }
-    for (int j = 0; j < n; ++j) {
-      y_[j] = j * h;
-      weights_[j] = h;
+    for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) raw[j].c[k] = column[(j - k + n) % n];
-    }
     return;
   }
   // Chebyshev–Gauss–Lobatto: x_j = cos(πj/n), y = L(1 − x)/2.
@@ -378,9 +398,11 @@ std::shared_ptr<const Discretisation> make_discretisation(Scheme scheme, Boundar
         " boundary condition (need >= " + std::to_string(periodic ? minimum : minimum + 1) +
         " points)");
   }
-  if (scheme == Scheme::spectral && intervals > 1024) {
+  if (scheme == Scheme::spectral && bc != BoundaryCondition::periodic_rate &&
+      intervals > Discretisation::dense_stencil_limit) {
     throw std::invalid_argument("grid of " + std::to_string(intervals) +
-                                " intervals is too fine for the dense spectral scheme (max 1024)");
+                                " intervals is too fine for the dense Chebyshev spectral scheme (max " +
+                                std::to_string(Discretisation::dense_stencil_limit) + ")");
   }
   if (bc == BoundaryCondition::massive_plate) base::require_positive("plate mass M", plate_mass);
   auto grid = std::make_shared<Assembled>(scheme, bc, length, intervals, plate_mass);

@@ -1,5 +1,6 @@
 #include "ode_adapter.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -39,6 +40,15 @@ struct SystemContext {
   std::optional<ode::BandLu> preconditioner;
   std::vector<double> preconditioner_values;   // its Jacobian values at the last evaluation
   std::vector<double> udot;                    // IDA: ẏ for the preconditioner's Jacobian
+  SemiDiscreteSystem::Linearisation linearisation;  // CVODE: what the J·v at one (t, u) share
+
+  // J·v at (t, u), re-linearising only when (t, u) changed since the last product.
+  void times_vector(double t, ode::ConstVector u, ode::ConstVector v, ode::MutableVector Jv) {
+    const bool same = linearisation.t == t && linearisation.u.size() == u.size() &&
+                      std::equal(u.begin(), u.end(), linearisation.u.begin());
+    if (!same) system->linearise(t, u.data(), linearisation);
+    system->linearised_product(linearisation, v.data(), Jv.data());
+  }
 
   // P = I − γ J_fd2 (CVODE) from saved Jacobian values.
   bool factor_newton_matrix(double gamma) {
@@ -135,7 +145,7 @@ ode::OdeProblem explicit_problem(SystemContext* c, const SolverSettings& setting
       ode::OdeProblem::MatrixFreeJacobian mf;
       mf.krylov = krylov_settings(settings);
       mf.times_vector = [c](double t, ode::ConstVector u, ode::ConstVector, ode::ConstVector v, ode::MutableVector Jv) {
-        c->system->jacobian_vector_product(t, u.data(), v.data(), Jv.data());
+        c->times_vector(t, u, v, Jv);
       };
       mf.preconditioner.setup = [c](double t, ode::ConstVector u, ode::ConstVector, bool jacobian_ok, double gamma) {
         const bool fresh = !jacobian_ok;
@@ -271,6 +281,11 @@ void validate_linear_solver(const Run& run) {
       }
       break;
     case LinearSolverKind::dense: {
+      if (!grid->has_stencils()) {
+        bad("linear solver = " + std::string(to_string(s.linear_solver)) + ": the periodic spectral grid of " +
+            std::to_string(grid->node_count()) + " points is too large for the dense Newton matrix (at most " +
+            std::to_string(Discretisation::dense_stencil_limit) + " points); use gmres (FFT J*v, fd2 preconditioner)");
+      }
       constexpr long max_dense = 5000;
       if (unknowns > max_dense) {
         const double megabytes = 8.0 * static_cast<double>(unknowns) * static_cast<double>(unknowns) / 1e6;

@@ -75,7 +75,8 @@ SemiDiscreteSystem::SemiDiscreteSystem(model::LocalDynamics dynamics,
       case NodeKind::unknown: {
         const int sj = s_index_[j];
         p.ss = pos(sj, sj);
-        for (int k : g.laplacian(j).node) p.stencil_pos.push_back(pos(sj, s_index_[k]));
+        if (g.has_stencils())
+          for (int k : g.laplacian(j).node) p.stencil_pos.push_back(pos(sj, s_index_[k]));
         p.sw = pos(sj, wj);
         p.ws = pos(wj, sj);
         p.ww = pos(wj, wj);
@@ -130,12 +131,17 @@ void SemiDiscreteSystem::rhs(double t, const double* u, double* udot) const {
   Scratch scratch(nodes);
   double* sigma = scratch.data();
   stresses_at(sigma0, u, sigma);
+  const bool fast = g.has_fast_laplacian();
+  Scratch lap_scratch(fast ? nodes : 0);
+  double* lap = lap_scratch.data();
+  if (fast) g.fast_laplacian(sigma, lap);
   for (int j = 0; j < nodes; ++j) {
     const double s = node_s(j, u, sigma);
     const double wdot = dynamics_.microstructure_rate(s, u[w_index_[j]]);
     udot[w_index_[j]] = wdot;
     if (s_index_[j] >= 0) {
-      udot[s_index_[j]] = (g.laplacian(j).apply(sigma, sigma0) + wdot) / dynamics_.mass(s);
+      const double laplacian = fast ? lap[j] : g.laplacian(j).apply(sigma, sigma0);
+      udot[s_index_[j]] = (laplacian + wdot) / dynamics_.mass(s);
     }
   }
   if (plate_index_ >= 0) udot[plate_index_] = g.plate_acceleration().apply(sigma, sigma0);
@@ -148,13 +154,18 @@ void SemiDiscreteSystem::residual(double t, const double* u, const double* udot,
   Scratch scratch(nodes);
   double* sigma = scratch.data();
   stresses_at(sigma0, u, sigma);
+  const bool fast = g.has_fast_laplacian();
+  Scratch lap_scratch(fast ? nodes : 0);
+  double* lap = lap_scratch.data();
+  if (fast) g.fast_laplacian(sigma, lap);
   for (int j = 0; j < nodes; ++j) {
     const int wj = w_index_[j];
     const double s = node_s(j, u, sigma);
     res[wj] = udot[wj] - dynamics_.microstructure_rate(s, u[wj]);
     if (s_index_[j] >= 0) {
       const int sj = s_index_[j];
-      res[sj] = dynamics_.mass(s) * udot[sj] - udot[wj] - g.laplacian(j).apply(sigma, sigma0);
+      const double laplacian = fast ? lap[j] : g.laplacian(j).apply(sigma, sigma0);
+      res[sj] = dynamics_.mass(s) * udot[sj] - udot[wj] - laplacian;
     }
   }
   if (plate_index_ >= 0) {
@@ -230,13 +241,23 @@ void SemiDiscreteSystem::assemble(double t, const double* u, const double* udot,
   }
 }
 
+void SemiDiscreteSystem::require_assembled_jacobian() const {
+  if (!has_assembled_jacobian()) {
+    throw std::logic_error("no assembled Jacobian on the " + std::string(to_string(grid_->scheme())) + " grid of " +
+                           std::to_string(grid_->node_count()) +
+                           " nodes (no dense stencils): use J*v (jacobian_vector_product, linear solver gmres)");
+  }
+}
+
 void SemiDiscreteSystem::jacobian_values(double t, const double* u, double* values) const {
+  require_assembled_jacobian();
   std::fill(values, values + pattern_.size(), 0.0);
   assemble(t, u, nullptr, 0.0, false, [values](int pos, double v) { values[pos] += v; });
 }
 
 void SemiDiscreteSystem::residual_jacobian_values(double t, const double* u, const double* udot,
                                                   double cj, double* values) const {
+  require_assembled_jacobian();
   std::fill(values, values + pattern_.size(), 0.0);
   assemble(t, u, udot, cj, true, [values](int pos, double v) { values[pos] += v; });
 }
@@ -252,10 +273,83 @@ Eigen::MatrixXd SemiDiscreteSystem::jacobian(double t, const std::vector<double>
 
 void SemiDiscreteSystem::jacobian_vector_product(double t, const double* u, const double* v,
                                                  double* Jv) const {
-  std::fill(Jv, Jv + size_, 0.0);
-  const auto* pattern = pattern_.data();
-  assemble(t, u, nullptr, 0.0, false,
-           [Jv, v, pattern](int pos, double value) { Jv[pattern[pos].first] += value * v[pattern[pos].second]; });
+  Linearisation l;
+  linearise(t, u, l);
+  linearised_product(l, v, Jv);
+}
+
+void SemiDiscreteSystem::linearise(double t, const double* u, Linearisation& out) const {
+  const Discretisation& g = *grid_;
+  const auto nodes = static_cast<std::size_t>(g.node_count());
+  const double sigma0 = drive_.at(t);
+  out.t = t;
+  out.u.assign(u, u + size_);
+  for (auto* v : {&out.slope, &out.inverse_mass, &out.ss, &out.sw, &out.ws, &out.ww, &out.dependent}) v->assign(nodes, 0.0);
+  Scratch sigma_scratch(static_cast<int>(nodes));
+  double* sigma = sigma_scratch.data();
+  stresses_at(sigma0, u, sigma);
+  const bool fast = g.has_fast_laplacian();
+  Scratch lap_scratch(fast ? static_cast<int>(nodes) : 0);
+  double* lap = lap_scratch.data();
+  if (fast) g.fast_laplacian(sigma, lap);
+  for (std::size_t j = 0; j < nodes; ++j) {
+    const int node = static_cast<int>(j);
+    const double w = u[w_index_[j]];
+    switch (plan_[j].kind) {
+      case NodeKind::unknown: {
+        const double s = u[s_index_[j]];
+        const model::LocalLinearisation l = dynamics_.linearise(s, w);
+        const double laplacian = fast ? lap[j] : g.laplacian(node).apply(sigma, sigma0);
+        const double sdot = (laplacian + l.wdot) / l.mass;  // ṡ = (Δσ + ẇ)/m(s)
+        out.slope[j] = 2.0 * std::fabs(s);
+        out.inverse_mass[j] = 1.0 / l.mass;
+        out.ss[j] = (l.wdot_s - sdot * l.mass_slope) / l.mass;
+        out.sw[j] = l.wdot_w / l.mass;
+        out.ws[j] = l.wdot_s;
+        out.ww[j] = l.wdot_w;
+        break;
+      }
+      case NodeKind::dependent: {
+        const double s = model::odd_sqrt(sigma[j]);
+        const model::LocalLinearisation l = dynamics_.linearise(s, w);
+        out.dependent[j] = l.wdot_s * model::ds_dsigma(s);
+        out.ww[j] = l.wdot_w;
+        break;
+      }
+      case NodeKind::fixed: out.ww[j] = dynamics_.linearise(model::odd_sqrt(sigma[j]), w).wdot_w; break;
+    }
+  }
+}
+
+void SemiDiscreteSystem::linearised_product(const Linearisation& l, const double* v, double* Jv) const {
+  const Discretisation& g = *grid_;
+  const int nodes = g.node_count();
+  if (static_cast<int>(l.slope.size()) != nodes) throw std::invalid_argument("linearisation of another system");
+  // δσ_k = 2|s_k| δs_k at unknown nodes; ∂ᵧ²δσ and the dependent nodes' δσ are linear in them.
+  Scratch dsigma_scratch(nodes);
+  double* dsigma = dsigma_scratch.data();
+  for (int j = 0; j < nodes; ++j) dsigma[j] = s_index_[j] >= 0 ? l.slope[j] * v[s_index_[j]] : 0.0;
+  const bool fast = g.has_fast_laplacian();
+  Scratch lap_scratch(fast ? nodes : 0);
+  double* lap = lap_scratch.data();
+  if (fast) g.fast_laplacian(dsigma, lap);
+  for (int j = 0; j < nodes; ++j) {
+    const int wj = w_index_[j];
+    switch (plan_[j].kind) {
+      case NodeKind::unknown: {
+        const int sj = s_index_[j];
+        const double laplacian = fast ? lap[j] : g.laplacian(j).apply(dsigma, 0.0);
+        Jv[sj] = laplacian * l.inverse_mass[j] + l.ss[j] * v[sj] + l.sw[j] * v[wj];
+        Jv[wj] = l.ws[j] * v[sj] + l.ww[j] * v[wj];
+        break;
+      }
+      case NodeKind::dependent:
+        Jv[wj] = l.dependent[j] * g.boundary_stress(j).apply(dsigma, 0.0) + l.ww[j] * v[wj];
+        break;
+      case NodeKind::fixed: Jv[wj] = l.ww[j] * v[wj]; break;
+    }
+  }
+  if (plate_index_ >= 0) Jv[plate_index_] = g.plate_acceleration().apply(dsigma, 0.0);
 }
 
 std::vector<double> SemiDiscreteSystem::pack(const std::vector<double>& sigma,

@@ -44,6 +44,37 @@ class RealFft {
   std::unique_ptr<Plans> plans_;
 };
 
+// The same r2c/c2r transforms as RealFft, made once and executed on the caller's arrays
+// (FFTW's new-array interface): the object is immutable after construction, so any number of
+// threads may use one at once, each with its own arrays — what a shared, immutable PDE operator
+// needs. Arrays must be aligned to `alignment` bytes (e.g. alignas(SharedRealFft::alignment) or
+// aligned operator new); a misaligned array throws std::invalid_argument.
+class SharedRealFft {
+ public:
+  static constexpr std::size_t alignment = 64;
+
+  explicit SharedRealFft(std::size_t n, PlannerEffort effort = PlannerEffort::estimate);
+  ~SharedRealFft();
+  SharedRealFft(SharedRealFft&&) noexcept;
+  SharedRealFft& operator=(SharedRealFft&&) noexcept;
+  SharedRealFft(const SharedRealFft&) = delete;
+  SharedRealFft& operator=(const SharedRealFft&) = delete;
+
+  [[nodiscard]] std::size_t size() const;
+  [[nodiscard]] std::size_t spectrum_size() const { return size() / 2 + 1; }
+
+  // X_k = Σ_j x_j e^{−2πi jk/n}, k = 0 … n/2: x has size() values, X spectrum_size(); x is
+  // not modified.
+  void forward(const double* x, std::complex<double>* X) const;
+  // x_j = Σ_{k=0}^{n−1} X_k e^{+2πi jk/n} (Hermitian extension; unnormalised). X is
+  // overwritten (FFTW's c2r destroys its input).
+  void inverse(std::complex<double>* X, double* x) const;
+
+ private:
+  struct Plans;
+  std::unique_ptr<Plans> plans_;
+};
+
 // DCT-I of n ≥ 2 values (FFTW's REDFT00):
 //   Y_k = x_0 + (−1)^k x_{n−1} + 2 Σ_{j=1}^{n−2} x_j cos(π jk/(n−1)),   k = 0 … n−1,
 // the real-even DFT of the even extension x_0 … x_{n−1} … x_1 (length 2(n−1)). It is its own

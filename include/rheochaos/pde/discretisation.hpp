@@ -32,8 +32,11 @@
 //   spectral  Chebyshev–Gauss–Lobatto collocation y_j = L(1 − cos(πj/n))/2, j = 0…n, with the
 //             boundary conditions by bordering (walls: 0, n fixed; top: 0 dependent, n fixed;
 //             plate: 0 and n dependent), Clenshaw–Curtis quadrature; rate: Fourier collocation
-//             on n uniform periodic nodes (dense second-derivative matrix). Dense stencils.
-//             Needs n ≥ 4, n ≤ 1024.
+//             on n uniform periodic nodes: dense stencils (the circulant second-derivative
+//             matrix) up to dense_stencil_limit nodes, and at every n the same operator by FFT
+//             (fast_laplacian(), O(n log n)), which the semi-discrete system uses for its
+//             right-hand side and J·v. Above dense_stencil_limit only the FFT operator exists
+//             (matrix-free solvers only). Needs n ≥ 4; Chebyshev n ≤ 1024.
 //
 // The plate boundary condition: the top plate (mass M per unit area, density of the fluid 1)
 // obeys M dV/dt = σ₀ − σ(L); the fluid sticks to it, v(L) = V, and ∂ₜv = ∂ᵧσ, so
@@ -44,6 +47,7 @@
 #include <vector>
 
 #include "rheochaos/model/boundary_condition.hpp"
+#include "rheochaos/pde/fourier_second_derivative.hpp"
 
 namespace rheochaos::pde {
 
@@ -83,10 +87,24 @@ class Discretisation {
   // Quadrature weights: ∫₀ᴸ f dy ≈ Σ_j weight_j f(y_j); they sum to L.
   [[nodiscard]] const std::vector<double>& quadrature_weights() const { return weights_; }
 
+  // Grids above this many nodes have no dense stencils (periodic spectral; Chebyshev grids
+  // are refused beyond it).
+  static constexpr int dense_stencil_limit = 1024;
+  // Whether laplacian() and boundary_stress() exist: every grid but periodic spectral ones
+  // above dense_stencil_limit nodes, which have only fast_laplacian() (and so no assembled
+  // Jacobian).
+  [[nodiscard]] bool has_stencils() const { return !rows_.empty(); }
   // Discrete ∂ᵧ²σ at an unknown node (boundary conditions and dependent nodes substituted).
-  [[nodiscard]] const Stencil& laplacian(int node) const { return rows_[node]; }
+  // Throws std::logic_error on a grid without stencils.
+  [[nodiscard]] const Stencil& laplacian(int node) const { return row(node); }
   // σ at a fixed (σ₀) or dependent node.
-  [[nodiscard]] const Stencil& boundary_stress(int node) const { return rows_[node]; }
+  [[nodiscard]] const Stencil& boundary_stress(int node) const { return row(node); }
+  // Whether ∂ᵧ² has a fast transform: periodic spectral (FFT).
+  [[nodiscard]] bool has_fast_laplacian() const { return fourier_ != nullptr; }
+  // ∂ᵧ²σ at every node from all nodal stresses (node_count() values each, may alias) in
+  // O(n log n); equals laplacian(j).apply(sigma, σ₀) to rounding. Throws std::logic_error
+  // unless has_fast_laplacian(). Thread-safe (per-call scratch).
+  void fast_laplacian(const double* sigma, double* out) const;
   // Plate only: dV/dt = (σ₀ − σ(L))/M as a stencil; throws std::logic_error otherwise.
   [[nodiscard]] const Stencil& plate_acceleration() const;
 
@@ -106,6 +124,14 @@ class Discretisation {
   std::vector<NodeKind> kind_;
   std::vector<Stencil> rows_;  // laplacian (unknown nodes) or boundary stress (others)
   Stencil plate_row_;
+  std::shared_ptr<const FourierSecondDerivative> fourier_;
+
+ private:
+  [[nodiscard]] const Stencil& row(int node) const {
+    if (rows_.empty()) no_stencils();
+    return rows_[node];
+  }
+  [[noreturn]] void no_stencils() const;
 };
 
 // Builds the discretisation. `intervals` is n above (bounded: n+1 nodes; periodic: n nodes).

@@ -95,8 +95,30 @@ class SemiDiscreteSystem {
 
   // Dense ∂f/∂u (for tests, small systems, tangent-linear dynamics).
   [[nodiscard]] Eigen::MatrixXd jacobian(double t, const std::vector<double>& u) const;
-  // Tangent-linear right-hand side: Jv = (∂f/∂u)(t, u) · v, in O(nonzeros) (pointers to size()).
+  // Tangent-linear right-hand side: Jv = (∂f/∂u)(t, u) · v (pointers to size()): O(nonzeros),
+  // or O(n log n) where the grid has a fast ∂ᵧ² (periodic spectral: FFT).
   void jacobian_vector_product(double t, const double* u, const double* v, double* Jv) const;
+
+  // Whether jacobian_values(), residual_jacobian_values() and jacobian() exist: not on grids
+  // without stencils (periodic spectral above Discretisation::dense_stencil_limit nodes), whose
+  // jacobian_pattern() then holds only the local (s_j, w_j) entries. J·v exists everywhere.
+  [[nodiscard]] bool has_assembled_jacobian() const { return grid_->has_stencils(); }
+
+  // What the products J·v at one (t, u) share, for matrix-free Newton–Krylov solvers: made once
+  // by linearise(), then each linearised_product() costs one ∂ᵧ² application (FFT or
+  // stencils) and O(n). Owned by the caller (e.g. the integrator's workspace), so the system
+  // itself stays immutable and shareable.
+  struct Linearisation {
+    double t = 0.0;
+    std::vector<double> u;             // the state it was made at
+    std::vector<double> slope;         // per node: dσ/ds = 2|s| at unknown nodes, else 0
+    std::vector<double> inverse_mass;  // per node: 1/m(s) at unknown nodes
+    std::vector<double> ss, sw, ws, ww;
+    std::vector<double> dependent;     // per node: ∂ẇ/∂σ at dependent nodes
+  };
+  void linearise(double t, const double* u, Linearisation& out) const;
+  // Jv = (∂f/∂u)(t, u)·v at the linearisation's (t, u).
+  void linearised_product(const Linearisation& l, const double* v, double* Jv) const;
 
   // State from nodal fields: sigma and w at every node (sigma at fixed/dependent nodes is
   // ignored: it follows from the unknowns); V for the plate.
@@ -129,6 +151,7 @@ class SemiDiscreteSystem {
   std::vector<int> plate_pos_;
   int plate_diag_ = -1;
   void stresses_at(double sigma0, const double* u, double* sigma) const;
+  void require_assembled_jacobian() const;
   // s at node j: the unknown, or the odd square root of σ_j at fixed and dependent nodes.
   [[nodiscard]] double node_s(int j, const double* u, const double* sigma) const {
     return s_index_[j] >= 0 ? u[s_index_[j]] : model::odd_sqrt(sigma[j]);

@@ -22,3 +22,6 @@ target_link_libraries(bench_spectrum PRIVATE rheochaos::rheochaos benchmark::ben
 # λ₁ of the model to the issue's 5 % / 0.005 targets; the validation systems.
 add_executable(bench_lyapunov bench_lyapunov.cpp)
 target_link_libraries(bench_lyapunov PRIVATE rheochaos::rheochaos benchmark::benchmark_main)
+# Cost per step against the grid size as a CSV (instructions by perf_event_open; Linux).
+add_executable(bench_pde_cost bench_pde_cost.cpp)
+target_link_libraries(bench_pde_cost PRIVATE rheochaos::rheochaos)

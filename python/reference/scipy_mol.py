@@ -13,12 +13,13 @@ sigma^1/2 extended as an odd function for sigma < 0. Parameters follow the packa
 a(phi) law (power law through phi_c = 0.795, phi_sigma = 0.8003, phi_eta = 0.819, b = c = 1).
 
 It exists to measure rheochaos' speed-up (notes/pde-benchmark.md). By default scipy estimates a
-dense Jacobian by finite differences, as a naive user would get; --sparsity passes the banded
-sparsity pattern (the first thing a more careful user adds); --analytic-jacobian passes the
-analytic sparse Jacobian (what a careful user ends with; --check-jacobian compares it with
-difference quotients first).
+dense Jacobian by finite differences, as a naive user would get (--jacobian plain); --jacobian
+sparsity passes the banded sparsity pattern (the first thing a more careful user adds);
+--jacobian analytic passes the analytic sparse Jacobian (what a careful user ends with;
+--check-jacobian compares it with difference quotients first). --sparsity and
+--analytic-jacobian are the older spellings of the last two.
 
-    /usr/bin/python3 python/reference/scipy_mol.py --length 10 --points 200 --t-end 300
+    /usr/bin/python3 python/reference/scipy_mol.py --length 10 --points 200 --t-end 300 --jacobian analytic
 """
 import argparse
 import json
@@ -49,11 +50,20 @@ def main():
     p.add_argument("--atol", type=float, default=1e-9)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--amplitude", type=float, default=1e-3)
-    p.add_argument("--sparsity", action="store_true", help="pass the Jacobian sparsity pattern")
-    p.add_argument("--analytic-jacobian", action="store_true", help="pass the analytic sparse Jacobian")
+    p.add_argument("--jacobian", choices=("plain", "sparsity", "analytic"), default="plain",
+                   help="plain: scipy's dense difference quotients; sparsity: with the sparsity pattern; "
+                        "analytic: the analytic sparse Jacobian (default: plain)")
+    p.add_argument("--sparsity", action="store_true", help="same as --jacobian sparsity")
+    p.add_argument("--analytic-jacobian", action="store_true", help="same as --jacobian analytic")
     p.add_argument("--check-jacobian", action="store_true",
                    help="compare the analytic Jacobian with central differences at the initial state and exit")
     args = p.parse_args()
+    if args.sparsity and args.analytic_jacobian:
+        p.error("--sparsity and --analytic-jacobian exclude each other")
+    if args.sparsity:
+        args.jacobian = "sparsity"
+    if args.analytic_jacobian:
+        args.jacobian = "analytic"
 
     a, b, c, Gamma = packing_a(args.phi), 1.0, 1.0, args.gamma
     sigma0, L, npts = args.sigma, args.length, args.points
@@ -126,9 +136,9 @@ def main():
         return
 
     options = {}
-    if args.analytic_jacobian:
+    if args.jacobian == "analytic":
         options["jac"] = jacobian
-    elif args.sparsity:
+    elif args.jacobian == "sparsity":
         pattern = sp.lil_matrix((m + npts, m + npts))
         for i in range(m):
             for j in (i - 1, i, i + 1):
@@ -161,7 +171,7 @@ def main():
         "mean_gdot": float(np.mean(second)) if second else None,
         "std_gdot": float(np.std(second)) if second else None,
         "min_sigma": float(np.min(sol.y[:m])) if sol.y.size else None,
-        "sparsity": bool(args.sparsity), "analytic_jacobian": bool(args.analytic_jacobian), "length": L, "points": npts, "t_end": args.t_end,
+        "jacobian": args.jacobian, "length": L, "points": npts, "t_end": args.t_end,
     }))
 
 

@@ -25,3 +25,6 @@ target_link_libraries(bench_lyapunov PRIVATE rheochaos::rheochaos benchmark::ben
 # Cost per step against the grid size as a CSV (instructions by perf_event_open; Linux).
 add_executable(bench_pde_cost bench_pde_cost.cpp)
 target_link_libraries(bench_pde_cost PRIVATE rheochaos::rheochaos)
+# Accuracy per cost (limit cycle, growth rate, long-time statistics) as a CSV.
+add_executable(bench_pde_accuracy bench_pde_accuracy.cpp)
+target_link_libraries(bench_pde_accuracy PRIVATE rheochaos::rheochaos)

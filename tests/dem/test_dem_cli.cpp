@@ -63,6 +63,14 @@ int interrupt(const std::string& args, const std::filesystem::path& dir, const s
   return std::stoi(r.out);
 }
 
+// The condition "the run has installed its SIGINT handler (SigCgt in /proc), then `seconds` more
+// have passed": a signal sent earlier would kill a loaded or sanitised process before it can
+// checkpoint, which is not what these tests are about.
+std::string handlers_installed_then(double seconds) {
+  return "m=$(sed -n \"s/^SigCgt:[[:space:]]*//p\" /proc/$pid/status 2>/dev/null); [ $(( 0x${m:-0} & 2 )) -ne 0 ] && sleep " +
+         std::to_string(seconds);
+}
+
 // The condition "DIR/time_series.csv has more than `rows` data rows".
 std::string rows_written(const std::filesystem::path& file, int rows) {
   return "[ $(grep -vc \"^#\" " + file.string() + " 2>/dev/null || echo 0) -gt " + std::to_string(rows + 1) + " ]";
@@ -378,12 +386,12 @@ TEST(DemCli, SigintCheckpointsAFlowCurveWithinAPoint) {
   const auto out = dir / "run";
   const std::string args = "dem flowcurve --particles 200 --rates 0.001 0.01 --strain 20 --transient 0.1 --seed 4 "
                            "--threads 1 --output " + out.string();
-  ASSERT_EQ(interrupt(args, dir, "sleep 1", "INT"), 130) << rheochaos::testing::slurp(dir / "cli.err");
+  ASSERT_EQ(interrupt(args, dir, handlers_installed_then(1), "INT"), 130) << rheochaos::testing::slurp(dir / "cli.err");
   const auto first = nlohmann::json::parse(rheochaos::testing::slurp(out / "summary.json"));
   EXPECT_TRUE(first["stopped"].get<bool>());
   EXPECT_EQ(first["points"].size(), 0u);
   ASSERT_TRUE(std::filesystem::exists(out / "checkpoint.h5"));
-  ASSERT_EQ(interrupt(args + " --resume", dir, "sleep 0.5", "INT"), 130) << rheochaos::testing::slurp(dir / "cli.err");
+  ASSERT_EQ(interrupt(args + " --resume", dir, handlers_installed_then(0.5), "INT"), 130) << rheochaos::testing::slurp(dir / "cli.err");
   const auto second = nlohmann::json::parse(rheochaos::testing::slurp(out / "summary.json"));
   EXPECT_EQ(second["resumed_from"].get<double>(), first["strain"].get<double>());
   EXPECT_GT(second["strain"].get<double>(), first["strain"].get<double>());
@@ -400,7 +408,7 @@ TEST(DemCli, SigintCheckpointsFeedbackAndStressScanRuns) {
       "dem flowcurve --particles 200 --sigmas 0.01 0.02 --time-per-point 100000 --seed 2 --threads 1"};
   for (std::size_t k = 0; k < 2; ++k) {
     const auto out = dir / std::to_string(k);
-    ASSERT_EQ(interrupt(runs[k] + " --output " + out.string(), dir, "sleep 1", "INT"), 130)
+    ASSERT_EQ(interrupt(runs[k] + " --output " + out.string(), dir, handlers_installed_then(1), "INT"), 130)
         << rheochaos::testing::slurp(dir / "cli.err");
     const auto err = rheochaos::testing::slurp(dir / "cli.err");
     EXPECT_NE(err.find("checkpoint written to " + (out / "checkpoint.h5").string()), std::string::npos) << err;

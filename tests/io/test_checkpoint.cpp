@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -105,39 +106,50 @@ TEST(Checkpoint, MissingJunkAndDamagedFilesFailNamingThePath) {
 // A writer killed (SIGKILL) at arbitrary moments while replacing the checkpoint over and over
 // must always leave a complete, consistent checkpoint: state[0] == t for the t it holds.
 TEST(Checkpoint, KillDuringReplaceNeverLeavesATornCheckpoint) {
+  // The writer reports each completed checkpoint through a pipe; the parent waits for the first
+  // (so a slow, loaded or sanitised build cannot make the test vacuous) and then kills the writer
+  // after a delay that differs per trial, landing at different points of the replace sequence.
   io_test::TempDir dir("ckpt-kill");
   const auto path = dir / "checkpoint.h5";
   save_checkpoint(path, sample(0.0));
   double last_seen = 0.0;
   for (int trial = 0; trial < 12; ++trial) {
+    int done[2];
+    ASSERT_EQ(::pipe(done), 0);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
+      ::close(done[0]);
       try {
         for (int k = 1;; ++k) {
           auto c = sample(last_seen + k);
           c.state.resize(20000, static_cast<double>(k));  // a few hundred kB
           save_checkpoint(path, c);
+          const char byte = 1;
+          if (::write(done[1], &byte, 1) != 1) break;
         }
       } catch (...) {
       }
       ::_exit(3);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20 + 15 * trial));
+    ::close(done[1]);
+    pollfd first{done[0], POLLIN, 0};
+    ASSERT_EQ(::poll(&first, 1, 60'000), 1) << "the writer completed no checkpoint within 60 s";
+    std::this_thread::sleep_for(std::chrono::microseconds(500 + 1700 * trial));
     ::kill(child, SIGKILL);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ::close(done[0]);
     ASSERT_TRUE(WIFSIGNALED(status)) << "writer failed instead of being killed";
     const auto c = load_checkpoint(path);
     ASSERT_FALSE(c.state.empty());
     EXPECT_EQ(c.state[0], c.t);
-    EXPECT_GE(c.t, last_seen);
+    EXPECT_GT(c.t, last_seen);  // at least the reported checkpoint is there
     last_seen = c.t;
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
       if (entry.path() != path) std::filesystem::remove(entry.path());  // a killed writer's temporary
     }
   }
-  EXPECT_GT(last_seen, 0.0) << "the writer never completed a checkpoint";
 }
 
 }  // namespace

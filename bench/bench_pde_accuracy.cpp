@@ -16,8 +16,8 @@
 //           cost column is that grid's cycle run.
 //   stats   long-time statistics at L = 60, walls, σ₀ = 0.17, random perturbation 1e-3 seed 1,
 //           to t = 400, output interval 1: mean and std of ⟨γ̇⟩ over t ∈ [200, 400] with their
-//           standard errors (batch means, 10 batches); agreement with the finest run is judged
-//           in standard errors, not relative error (the regime is irregular).
+//           standard errors (batch means, 10 batches); agreement with the finest run (fd4, 400
+//           points) is judged in standard errors, not relative error (the regime is irregular).
 // Common: φ = 0.7975, Γ = 1e-3, relaxation absolute (integrate's default), CVODE, automatic
 // linear solver (band for fd, dense for spectral).
 //
@@ -275,7 +275,8 @@ void cycle_study(Writer& w, bool quick) {
 
 void stats_study(Writer& w, bool quick) {
   const auto cases = quick ? grid({pde::Scheme::fd2}, {{100, 200}}, {1e-6})
-                           : grid({pde::Scheme::fd2, pde::Scheme::fd4}, {{100, 200, 400, 800}, {100, 200, 400}}, {1e-6});
+                           : grid({pde::Scheme::fd2, pde::Scheme::spectral, pde::Scheme::fd4},
+                                  {{100, 200, 400, 800}, {48, 64, 96, 128}, {50, 75, 100, 200, 400}}, {1e-6});
   std::vector<Stats> results;
   std::vector<Timed> times;
   for (const auto& r : cases) {
@@ -284,7 +285,7 @@ void stats_study(Writer& w, bool quick) {
     times.push_back(timed_run(run));
     results.push_back(stats_of(times.back().outcome.samples, 200.0, 10));
   }
-  // Reference: the finest fd4 run (last).
+  // Reference: the finest fd4 run (last); compare in the combined standard error of both.
   const Stats& ref = results.back();
   for (std::size_t i = 0; i < cases.size(); ++i) {
     w.row("stats", cases[i], "mean_gdot", results[i].mean, ref.mean, results[i].mean_error, times[i]);

@@ -10,7 +10,8 @@
 //                dense = dense LU of the assembled Fourier Jacobian (the former only way)
 //   fd2 / ida    walls, IDA, band
 // Set-up is excluded: each case is integrated to t1 and to t2 > t1 and the cost per step is
-// (cost(t2) − cost(t1)) / (steps(t2) − steps(t1)). Timing: t1 = 1, t2 = 21; instructions
+// (cost(t2) − cost(t1)) / (steps(t2) − steps(t1)). Timing: t1 = 1, t2 = 21 (extended while
+// fewer than 1000 steps lie between them: the periodic case settles and takes long steps); instructions
 // (valgrind is ~50× slower): t1 = 1, t2 = 5, each run a separate process under
 // `valgrind --tool=callgrind`, whose total ("Collected") is read back.
 //
@@ -192,9 +193,16 @@ int main(int argc, char** argv) {
   out << "scheme,bc,linear_solver,integrator,points,unknowns,steps,rhs_per_step,instructions_per_step,"
          "cpu_us_per_step,wall_us_per_step,load_average\n";
   for (const Case& c : cases) {
-    const double t1 = 1.0, t2 = quick ? 5.0 : 21.0;
+    const double t1 = 1.0;
+    double t2 = quick ? 5.0 : 21.0;
     (void)measure(c, t1);  // warm-up: one-off costs (FFTW's planner, first allocations)
-    const Cost a = measure(c, t1), b = measure(c, t2);
+    const Cost a = measure(c, t1);
+    Cost b = measure(c, t2);
+    // Near-stationary runs take few, long steps: extend until ≥ 1000 steps are timed.
+    while (!quick && b.steps - a.steps < 1000 && t2 < 1000) {
+      t2 = 1.0 + 4.0 * (t2 - 1.0);
+      b = measure(c, t2);
+    }
     const double steps = static_cast<double>(b.steps - a.steps);
     double instructions_per_step = NAN;
     if (instructions) {

@@ -7,7 +7,8 @@
 //   BM_PdeL60       σ₀ = 0.17,   L = 60, 400 points, t = 400
 //   BM_PdeStepCost  cost per step against the grid size (t = 1 from the perturbed stationary
 //                   state; counter us_per_step) for fd2, fd4 (walls, band) and the periodic
-//                   spectral scheme (rate control, GMRES preconditioned by fd2)
+//                   spectral scheme (rate control, GMRES on the FFT J·v preconditioned by fd2,
+//                   to 4096 points; bench_pde_cost.cpp gives the same per step in instructions)
 // Counters: steps, RHS and Jacobian evaluations, mean and std of ⟨γ̇⟩ over the second half.
 // Compare with python/reference/scipy_mol.py (notes/pde-benchmark.md).
 #include <benchmark/benchmark.h>
@@ -51,7 +52,10 @@ void run_case(benchmark::State& state, pde::Run run) {
   pde::RunOutcome summary;
   for (auto _ : state) {
     summary = pde::integrate(run);
-    benchmark::DoNotOptimize(summary.statistics.mean_gdot);
+    // on a copy: DoNotOptimize's "+m,r" constraint on the member itself left garbage in it
+    // (GCC 12, benchmark 1.7.1: the mean_gdot counter read 0, 46.8, 6.95e-310)
+    double mean = summary.statistics.mean_gdot;
+    benchmark::DoNotOptimize(mean);
   }
   report(state, summary);
 }
@@ -93,7 +97,10 @@ void step_cost_arguments(benchmark::internal::Benchmark* b) {
       b->Args({static_cast<int>(pde::Scheme::fd2), points, kernels});
       b->Args({static_cast<int>(pde::Scheme::fd4), points, kernels});
     }
-    for (int points : {64, 128, 256, 512, 1024}) b->Args({static_cast<int>(pde::Scheme::spectral), points, kernels});
+    for (int points : {64, 128, 256, 512, 1024, 2048, 4096}) {
+      if (kernels == 1 && points > 1024) continue;
+      b->Args({static_cast<int>(pde::Scheme::spectral), points, kernels});
+    }
   }
 }
 

@@ -16,6 +16,7 @@ using namespace rheochaos;
 
 pde::Run paper_run(double sigma0, int points) {
   pde::Run run;  // φ = 0.7975, Γ = 1e-3, L = 10, walls, fd2
+  run.grid.scheme = pde::Scheme::fd2;  // pinned (the former default scheme)
   run.problem.drive = rheochaos::base::Drive::constant(sigma0);
   run.grid.points = points;
   run.solver.rtol = 1e-6;

@@ -18,6 +18,7 @@
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/hdf5_field_writer.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
+#include "rheochaos/pde/grid_settings.hpp"
 #include "run_process.hpp"
 
 using nlohmann::json;
@@ -644,7 +645,9 @@ TEST(CliIntegrate, CheckpointWithoutStoredOptionsResumesWithTheRunsFlags) {
   EXPECT_EQ(bare.exit_code, 2);
   EXPECT_EQ(bare.err_lines(), 1) << bare.err;
   EXPECT_NE(bare.err.find("sigma = 0.15 there, 0.17 here"), std::string::npos) << bare.err;
-  EXPECT_NE(bare.err.find("points = 48 there, 200 here"), std::string::npos) << bare.err;
+  // the bare resume takes the default grid (pde::GridSettings; 200 points until 23 Dec 2026)
+  const std::string points = "points = 48 there, " + std::to_string(rheochaos::pde::GridSettings{}.points) + " here";
+  EXPECT_NE(bare.err.find(points), std::string::npos) << bare.err;
   EXPECT_NE(bare.err.find("did not store the options"), std::string::npos) << bare.err;
   const auto resumed = integrate("--output " + quoted(out) + " --resume --json");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;

@@ -16,6 +16,7 @@ inline pde::Run base_run(double phi = 0.7975, double sigma0 = 0.17) {
   run.problem.drive = base::Drive::constant(sigma0);
   run.grid.length = 10;
   run.grid.points = 41;
+  run.grid.scheme = pde::Scheme::fd2;  // pinned: the default grid was fd2 when these tests were written
   run.output.t_end = 1;
   run.problem.initial.perturbation.kind = pde::PerturbationKind::none;
   return run;

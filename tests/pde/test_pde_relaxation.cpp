@@ -35,6 +35,8 @@ struct StrainRateWatch : pde::IntegrationObserver {
 
 pde::Run jammed_start(model::RelaxationRate relaxation) {
   pde::Run run;  // walls, fd2, L = 10, 200 points, default random perturbation
+  run.grid.scheme = pde::Scheme::fd2;  // pinned (the former default grid)
+  run.grid.points = 200;
   run.problem.phi = 0.81;
   run.problem.drive = rheochaos::base::Drive::constant(0.3);
   run.problem.initial.state = pde::InitialState::jammed;

@@ -19,6 +19,7 @@ namespace {
 
 pde::Run oscillating_run() {
   pde::Run run;  // φ = 0.7975, walls
+  run.grid.scheme = pde::Scheme::fd2;  // pinned (the former default scheme)
   run.problem.drive = base::Drive::constant(0.15);  // inside the unstable window: <gdot> oscillates
   run.problem.model.relaxation_rate = model::RelaxationRate::absolute;
   run.grid.points = 48;

@@ -22,6 +22,7 @@ struct PdeResult {
 
 pde::Run pde_run(double sigma0, pde::IntegratorKind integrator) {
   pde::Run run;
+  run.grid.scheme = pde::Scheme::fd2;  // pinned (the former default scheme)
   run.problem.drive = base::Drive::constant(sigma0);
   run.grid.points = 41;
   run.output.t_end = 20.0;

@@ -51,7 +51,7 @@ void run_case(benchmark::State& state, pde::Run run) {
   pde::RunOutcome summary;
   for (auto _ : state) {
     summary = pde::integrate(run);
-    benchmark::DoNotOptimize(summary.statistics.mean_gdot);
+    benchmark::DoNotOptimize(summary);  // the struct: benchmark 1.7.1 may move a lone double through a GPR ("+m,r") and corrupt it
   }
   report(state, summary);
 }

@@ -41,6 +41,10 @@ endforeach()
 # Relocatable: the prefix is found from where the .pc file lies (CMAKE_INSTALL_LIBDIR may be
 # lib or lib/<multiarch>).
 file(RELATIVE_PATH rheochaos_pc_to_prefix "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+set(rheochaos_pc_mpi "")
+if(RHEOCHAOS_HAVE_MPI)
+  set(rheochaos_pc_mpi " ompi-c")  # the sweep module's MPI driver (Debian's Open MPI)
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/package/rheochaos.pc.in
                ${PROJECT_BINARY_DIR}/package/rheochaos.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/package/rheochaos.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -13,6 +13,7 @@ packages=(
   python3 python3-dev python3-numpy python3-matplotlib python3-h5py python3-scipy python3-pytest
   python3-nbformat python3-nbclient python3-nbconvert python3-ipykernel
   lammps
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

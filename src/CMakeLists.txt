@@ -7,8 +7,9 @@
 #                                                      sampling, Lyapunov exponents, classification)
 #   base ← io          base, numerics ← dem          (apart from the model)
 #   dem, io, pde, stability ← recording  (files of runs and of the model commands)
-#   stability, analysis, fit, recording ← reports   (JSON forms of results, for the CLI and Python)
+#   stability, analysis, fit, recording, sweep ← reports   (JSON forms of results, for the CLI and Python)
 #   model, numerics, pde ← fit       (least squares, flow-curve and Γ fits; io readers joined in apps)
+#   analysis, io ← sweep             (grids of classified runs: threads, MPI, resumable files)
 #
 # The umbrella target rheochaos::rheochaos links all of them.
 add_subdirectory(base)
@@ -22,4 +23,5 @@ add_subdirectory(io)
 add_subdirectory(dem)
 add_subdirectory(recording)
 add_subdirectory(fit)
+add_subdirectory(sweep)
 add_subdirectory(reports)

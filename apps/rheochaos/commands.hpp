@@ -13,5 +13,6 @@ void register_spectrum(CLI::App& app, Registry& registry);
 void register_lyapunov(CLI::App& app, Registry& registry);
 void register_classify(CLI::App& app, Registry& registry);
 void register_fit(CLI::App& app, Registry& registry);
+void register_sweep(CLI::App& app, Registry& registry);
 
 }  // namespace rheochaos::cli

@@ -35,6 +35,7 @@ void register_commands(CLI::App& app, Registry& registry) {
   register_lyapunov(app, registry);
   register_classify(app, registry);
   register_fit(app, registry);
+  register_sweep(app, registry);
 }
 
 int run_cli(int argc, char** argv) {

@@ -12,3 +12,5 @@ endif()
 rheochaos_add_module(sweep DEPENDS analysis io
   SOURCES ${rheochaos_sweep_sources}
   PRIVATE_LIBS ${rheochaos_sweep_libs})
+# The C API only (Open MPI's mpi.h otherwise pulls in the deprecated C++ bindings).
+target_compile_definitions(rheochaos_sweep PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)

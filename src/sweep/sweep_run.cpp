@@ -9,7 +9,7 @@
 namespace rheochaos::sweep {
 
 void Output::validate() const {
-  if (directory.empty()) throw std::invalid_argument("a sweep needs an output directory");
+  if (directory.empty()) throw std::invalid_argument("a sweep needs an output directory (--output DIR)");
   if (task_count < 1) throw std::invalid_argument("task count " + std::to_string(task_count) + " (>= 1)");
   if (task_index < 0 || task_index >= task_count) {
     throw std::invalid_argument("task index " + std::to_string(task_index) + " is outside 0 .. " +

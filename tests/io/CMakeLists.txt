@@ -1,6 +1,6 @@
 rheochaos_add_test(test_io unit
   test_hdf5_field_writer.cpp test_checkpoint.cpp test_time_series_writer.cpp test_progress_bar.cpp
-  test_run_directory.cpp)
+  test_run_directory.cpp test_row_log.cpp)
 # Reads files written by the library back with Debian's h5py (skipped if h5py is missing).
 rheochaos_add_test(test_io_h5py integration test_h5py_readback.cpp)
 # 2D map files (Hdf5MapWriter), with an h5py read-back (skipped if h5py is missing).

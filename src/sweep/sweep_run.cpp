@@ -88,6 +88,7 @@ void finish(io::RowLog& log, std::size_t share_size, Summary& summary) {
 Summary run_sweep(const Settings& settings, const Output& output, int threads, const RowObserver& observer,
                   const std::atomic<bool>* stop) {
   const auto t0 = detail::Clock::now();
+  (void)worker_count(threads, 1);  // a bad count is refused before the file is touched
   auto log = detail::open_file(settings, output);
   const auto share = detail::share_tasks(settings, output);
   const auto pending = detail::pending_tasks(log, share);

@@ -22,3 +22,6 @@ target_link_libraries(bench_spectrum PRIVATE rheochaos::rheochaos benchmark::ben
 # λ₁ of the model to the issue's 5 % / 0.005 targets; the validation systems.
 add_executable(bench_lyapunov bench_lyapunov.cpp)
 target_link_libraries(bench_lyapunov PRIVATE rheochaos::rheochaos benchmark::benchmark_main)
+# A small sweep on 1 and 2 threads (speed-up of the dynamic scheduler).
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE rheochaos::rheochaos benchmark::benchmark_main)

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""The class map of a `rheochaos sweep` (the nonlinear counterpart of the paper's Fig. 4).
+
+Reads DIR/sweep.csv and writes DIR/sweep_map.png: one cell per grid point coloured by the class
+of its run (seed 0); a point whose initial conditions reached different classes (coexisting
+attractors) is marked with a cross. For a (phi, sigma) sweep the linear-stability boundaries of
+`rheochaos phase-diagram --json` are drawn over it (the same model flags must be given with
+--model-flags when the sweep used non-default ones; L, the boundary condition and Gamma are
+taken from the sweep's rows when they are the same at every point):
+
+    scripts/plot_sweep.py runs/map
+    scripts/plot_sweep.py runs/map --rheochaos build/bin/rheochaos --model-flags "--b 1 --c 1"
+"""
+import argparse
+import json
+import shlex
+import subprocess
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+CLASSES = ["stationary", "jammed", "periodic", "quasi-periodic", "chaotic", "failed"]
+COLOURS = ["#dbe9f6", "#2b6cb0", "#fdae61", "#a6d96a", "#d7191c", "#7f7f7f"]
+LABELS = {"phi": r"$\phi$", "sigma": r"$\sigma_0$", "gamma": r"$\Gamma$", "length": r"$L$"}
+
+
+def read_sweep(path):
+    """Metadata ('# key: value') and rows (a list of dicts of strings) of a sweep file."""
+    meta, rows, columns = {}, [], None
+    for line in Path(path).read_text().splitlines():
+        if line.startswith("# "):
+            key, _, value = line[2:].partition(": ")
+            meta[key] = value
+        elif columns is None:
+            columns = line.split(",")
+        elif line:
+            rows.append(dict(zip(columns, line.split(","))))
+    return meta, rows
+
+
+def axes_of(meta):
+    """[(name, spacing), ...] from the '# grid:' line, e.g. x=phi:0.79:0.82:32:lin y=sigma:…"""
+    axes = []
+    for part in meta["grid"].split():
+        if part.startswith(("x=", "y=")):
+            name, _first, _last, _points, spacing = part[2:].split(":")
+            axes.append((name, spacing))
+    return axes
+
+
+def constant(rows, column):
+    values = {row[column] for row in rows}
+    return float(values.pop()) if len(values) == 1 else None
+
+
+def linear_boundaries(args, rows, phi_min, phi_max):
+    """The phase diagram's boundaries over the sweep's phi range, or None if it cannot be run."""
+    cmd = [args.rheochaos, "phase-diagram", "--json", "--no-plot", "--phi-min", repr(phi_min),
+           "--phi-max", repr(phi_max), "--phi-points", "201"]
+    length, gamma = constant(rows, "length"), constant(rows, "gamma")
+    cmd += ["--length", repr(length)] if length is not None else ["--length"]
+    if gamma is not None:
+        cmd += ["--gamma", repr(gamma)]
+    cmd += ["--bc", args.bc] + shlex.split(args.model_flags)
+    try:
+        return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    except (OSError, subprocess.CalledProcessError) as error:
+        print(f"plot_sweep: no linear boundaries ({error})")
+        return None
+
+
+def draw_boundaries(ax, report, phi_is_x):
+    phi = np.array([b["phi"] for b in report["boundaries"]])
+
+    def curve(key, index, finite=False):
+        values = []
+        for b in report["boundaries"]:
+            interval = b[key][0] if finite else b[key]
+            values.append(np.nan if interval is None else interval[index])
+        return np.array(values)
+
+    styles = [("unstable", False, "k", "--", "flow unstable (L = inf)"),
+              ("time_dependent_finite", True, "k", ":", "time-dependent at this L"),
+              ("jammed", False, "#08306b", "-", "jammed (gdot < 0)")]
+    for key, finite, colour, style, label in styles:
+        if finite and not report.get("lengths"):
+            continue
+        for index in (0, 1):
+            sigma = curve(key, index, finite)
+            xy = (phi, sigma) if phi_is_x else (sigma, phi)
+            ax.plot(*xy, color=colour, linestyle=style, linewidth=1.2, label=label if index == 0 else None)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("directory", help="the sweep's --output directory (holds sweep.csv)")
+    parser.add_argument("--output", help="PNG to write (default DIR/sweep_map.png)")
+    parser.add_argument("--rheochaos", default="build/bin/rheochaos", help="the rheochaos binary for the linear boundaries")
+    parser.add_argument("--bc", default="walls", help="boundary condition of the sweep (for the finite-L window)")
+    parser.add_argument("--model-flags", default="", help="model flags of the sweep, passed to phase-diagram")
+    parser.add_argument("--no-boundaries", action="store_true", help="do not overlay the linear-stability boundaries")
+    args = parser.parse_args()
+
+    meta, rows = read_sweep(Path(args.directory) / "sweep.csv")
+    axes = axes_of(meta)
+    xname, xspacing = axes[0]
+    yname, yspacing = axes[1] if len(axes) > 1 else ("seed", "lin")
+    nx = 1 + max(int(r["ix"]) for r in rows)
+    ny = 1 + max(int(r["iy"]) for r in rows)
+    code = np.full((ny, nx), np.nan)
+    mixed = np.zeros((ny, nx), dtype=bool)
+    xs, ys = np.full(nx, np.nan), np.full(ny, np.nan)
+    for r in rows:
+        ix, iy = int(r["ix"]), int(r["iy"])
+        xs[ix] = float(r[xname])
+        ys[iy] = float(r[yname]) if yname != "seed" else 0.0
+        k = CLASSES.index(r["class"]) if r["class"] in CLASSES else len(CLASSES) - 1
+        if r["seed"] == "0":
+            code[iy, ix] = k
+        elif not np.isnan(code[iy, ix]) and code[iy, ix] != k:
+            mixed[iy, ix] = True
+    # Seeds after 0 may come first in a file that is not yet complete: a second pass.
+    for r in rows:
+        ix, iy = int(r["ix"]), int(r["iy"])
+        if r["class"] in CLASSES and not np.isnan(code[iy, ix]) and CLASSES.index(r["class"]) != code[iy, ix]:
+            mixed[iy, ix] = True
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    ax.pcolormesh(xs, ys, code, cmap=ListedColormap(COLOURS), vmin=-0.5, vmax=len(CLASSES) - 0.5, shading="nearest")
+    my, mx = np.nonzero(mixed)
+    if len(mx):
+        ax.plot(xs[mx], ys[my], "kx", markersize=5, label="seeds disagree")
+    if xspacing == "log":
+        ax.set_xscale("log")
+    if yspacing == "log":
+        ax.set_yscale("log")
+    if not args.no_boundaries and {xname, yname} == {"phi", "sigma"}:
+        phis = xs if xname == "phi" else ys
+        report = linear_boundaries(args, rows, float(np.nanmin(phis)), float(np.nanmax(phis)))
+        if report:
+            limits = ax.get_xlim(), ax.get_ylim()
+            draw_boundaries(ax, report, xname == "phi")
+            ax.set_xlim(limits[0])
+            ax.set_ylim(limits[1])
+    ax.set_xlabel(LABELS.get(xname, xname))
+    ax.set_ylabel(LABELS.get(yname, yname))
+    present = sorted({int(c) for c in code[~np.isnan(code)]})
+    handles = [Patch(facecolor=COLOURS[k], edgecolor="k", label=CLASSES[k]) for k in present]
+    handles += ax.get_legend_handles_labels()[0]
+    ax.legend(handles=handles, fontsize=7, loc="best", framealpha=0.8)
+    ax.set_title(f"sweep: {len(rows)} of {meta.get('tasks', '?')} runs", fontsize=9)
+    out = Path(args.output) if args.output else Path(args.directory) / "sweep_map.png"
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+    print(f"plot_sweep: wrote {out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -28,3 +28,6 @@ target_link_libraries(bench_pde_cost PRIVATE rheochaos::rheochaos)
 # Accuracy per cost (limit cycle, growth rate, long-time statistics) as a CSV.
 add_executable(bench_pde_accuracy bench_pde_accuracy.cpp)
 target_link_libraries(bench_pde_accuracy PRIVATE rheochaos::rheochaos)
+# A small sweep on 1 and 2 threads (speed-up of the dynamic scheduler).
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE rheochaos::rheochaos benchmark::benchmark_main)

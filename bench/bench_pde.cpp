@@ -52,10 +52,7 @@ void run_case(benchmark::State& state, pde::Run run) {
   pde::RunOutcome summary;
   for (auto _ : state) {
     summary = pde::integrate(run);
-    // on a copy: DoNotOptimize's "+m,r" constraint on the member itself left garbage in it
-    // (GCC 12, benchmark 1.7.1: the mean_gdot counter read 0, 46.8, 6.95e-310)
-    double mean = summary.statistics.mean_gdot;
-    benchmark::DoNotOptimize(mean);
+    benchmark::DoNotOptimize(summary);  // the struct: benchmark 1.7.1 may move a lone double through a GPR ("+m,r") and corrupt it
   }
   report(state, summary);
 }

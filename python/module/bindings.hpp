@@ -5,7 +5,12 @@
 namespace rheochaos::python {
 
 void bind_model(pybind11::module_& m);
+void bind_run_spec(pybind11::module_& m);
 void bind_stability(pybind11::module_& m);
 void bind_spectrum(pybind11::module_& m);
+void bind_integrate(pybind11::module_& m);
+void bind_analysis(pybind11::module_& m);
+void bind_fit(pybind11::module_& m);
+void bind_dem(pybind11::module_& m);
 
 }  // namespace rheochaos::python

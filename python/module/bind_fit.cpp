@@ -1,0 +1,127 @@
+// rheochaos.fit_flowcurve and rheochaos.fit_gamma: the `fit flowcurve` and `fit gamma` commands
+// (fit::study_flow_curves, fit::fit_gamma_step) on files, read as the CLI reads them
+// (recording/fit_files.hpp), or on arrays; the
+// dicts are the commands' --json (reports/fit_reports.hpp).
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "json_to_python.hpp"
+#include "numpy_arrays.hpp"
+#include "rheochaos/fit/flow_curve_study.hpp"
+#include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/recording/fit_files.hpp"
+#include "rheochaos/reports/fit_reports.hpp"
+#include "run_spec.hpp"
+
+namespace py = pybind11;
+
+namespace rheochaos::python {
+namespace {
+
+std::vector<double> values(const std::optional<InputArray>& a, const std::string& name) {
+  if (!a) return {};
+  const auto s = as_span(*a, name);
+  return {s.begin(), s.end()};
+}
+
+// One data set; a file is read as the CLI reads it (unreadable: ValueError).
+struct CurveInput {
+  std::optional<std::string> file;
+  std::optional<double> phi;
+  std::optional<InputArray> sigma, gdot, sigma_err, gdot_err;
+};
+
+fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated, std::size_t& dropped) {
+  if (in.file) {  // as the CLI reads it
+    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated}, &dropped);
+  }
+  if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
+  fit::FlowCurveData d;
+  d.source = "arrays";
+  d.sigma = values(in.sigma, "sigma");
+  d.gdot = values(in.gdot, "gdot");
+  if (!ignore_errors) {
+    d.sigma_err = values(in.sigma_err, "sigma_err");
+    d.gdot_err = values(in.gdot_err, "gdot_err");
+  }
+  if (in.phi) d.phi = *in.phi;
+  if (drop_unestimated) dropped += d.drop_unestimated_errors();
+  return d;
+}
+
+}  // namespace
+
+void bind_fit(py::module_& m) {
+  py::class_<CurveInput>(m, "CurveInput")
+      .def(py::init<>())
+      .def_readwrite("file", &CurveInput::file)
+      .def_readwrite("phi", &CurveInput::phi)
+      .def_readwrite("sigma", &CurveInput::sigma)
+      .def_readwrite("gdot", &CurveInput::gdot)
+      .def_readwrite("sigma_err", &CurveInput::sigma_err)
+      .def_readwrite("gdot_err", &CurveInput::gdot_err);
+
+  m.def(
+      "_fit_flowcurve",
+      [](const std::vector<CurveInput>& curves, bool ignore_errors, bool drop_unestimated, bool no_law,
+         std::optional<double> density) {
+        if (curves.empty()) throw std::invalid_argument("no flow curve given");
+        std::vector<fit::FlowCurveData> data;
+        std::size_t dropped = 0;
+        for (const auto& c : curves) data.push_back(load(c, ignore_errors, drop_unestimated, dropped));
+        std::optional<fit::FlowCurveStudy> s;
+        {
+          py::gil_scoped_release release;
+          s = fit::study_flow_curves(data, {!no_law, density});
+        }
+        auto result = to_python(reports::to_json(s->flow, s->law_or_null(), s->units)).cast<py::dict>();
+        result["valid_model"] = s->flow.valid_model();
+        result["dropped_unestimated"] = dropped;
+        return result;
+      },
+      py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"));
+
+  m.def(
+      "_fit_gamma",
+      [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
+         std::optional<InputArray> t, std::optional<InputArray> gdot, std::optional<InputArray> gdot_err,
+         double sigma_before, double t_step, double gamma_min, double gamma_max) {
+        fit::StepExperiment e;
+        e.run = to_run(model, spec);
+        e.sigma_before = sigma_before;
+        fit::StepResponseData data;
+        if (file) {
+          if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
+          data = recording::read_step_response(*file, t_step);
+        } else {
+          if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
+          const auto times = values(t, "t"), rates = values(gdot, "gdot"), errors = values(gdot_err, "gdot_err");
+          if (rates.size() != times.size()) throw std::invalid_argument("t and gdot differ in length");
+          if (!errors.empty() && errors.size() != times.size()) throw std::invalid_argument("gdot_err and t differ in length");
+          data.source = "arrays";
+          for (std::size_t i = 0; i < times.size(); ++i) {  // as read_step_response: after the step, timed from it
+            if (times[i] > t_step) {
+              data.t.push_back(times[i] - t_step);
+              data.gdot.push_back(rates[i]);
+              if (!errors.empty()) data.gdot_err.push_back(errors[i]);
+            }
+          }
+        }
+        fit::GammaFitSettings settings;
+        settings.gamma_min = gamma_min;
+        settings.gamma_max = gamma_max;
+        std::optional<fit::GammaFit> r;
+        {
+          py::gil_scoped_release release;
+          r = fit::fit_gamma_step(data, e, settings);
+        }
+        return to_python(reports::to_json(*r, data));
+      },
+      py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("gdot_err"),
+      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"));
+}
+
+}  // namespace rheochaos::python

@@ -96,7 +96,15 @@ std::string mpi_missing() {
   if (run_shell("command -v mpirun").exit_code != 0) return "mpirun is not installed (openmpi-bin)";
   return "";
 }
-const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe ";
+#if defined(__SANITIZE_ADDRESS__)
+// MPI_Finalize dlcloses Open MPI's plugins, so LeakSanitizer cannot attribute their allocations
+// ("<unknown module>") and no suppression can name them: leak checking is off for the ranks,
+// memory errors stay fatal. (The same sweep code runs leak-checked in every non-MPI test.)
+const std::string mpi_env = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 ";
+#else
+const std::string mpi_env;
+#endif
+const std::string mpirun = mpi_env + "mpirun --allow-run-as-root --oversubscribe ";
 
 TEST(CliSweep, MpirunWithTwoRanksWritesTheSerialFile) {
   if (const auto why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;

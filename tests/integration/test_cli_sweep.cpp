@@ -90,6 +90,29 @@ TEST(CliSweep, KilledAndResumedEqualsAnUninterruptedRun) {
   EXPECT_EQ(other.err_lines(), 1);
 }
 
+TEST(CliSweep, SigintStopsWithExit130AndTheRowsKept) {
+  const auto dir = rheochaos::testing::temp_dir("cli-sweep-int");
+  const auto rc_file = dir / "rc", pid_file = dir / "pid";
+  std::system(("(" + cli + " sweep " + flags + " --seeds 3 --threads 1 --output " + dir.string() + " > " +
+               (dir / "out").string() + " 2>&1 & echo $! > " + pid_file.string() + "; wait $!; echo $? > " +
+               rc_file.string() + ") &").c_str());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((!std::filesystem::exists(pid_file) || rows_in(dir / "sweep.csv") < 1) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(std::stoi(slurp(pid_file)), SIGINT);
+  while (slurp(rc_file).empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const auto rows = rows_in(dir / "sweep.csv");
+  ASSERT_LT(rows, 12u) << "finished before the signal";
+  EXPECT_EQ(slurp(rc_file), "130\n") << slurp(dir / "out");
+  EXPECT_NE(slurp(dir / "out").find("stopped: --resume continues"), std::string::npos) << slurp(dir / "out");
+  const auto resumed = run_shell(cli + " sweep " + flags + " --seeds 3 --resume --json --output " + dir.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(json::parse(resumed.out).at("resumed").get<std::size_t>(), rows);
+}
+
 // Why the MPI tests cannot run here, or empty.
 std::string mpi_missing() {
   if (!rheochaos::sweep::mpi_available()) return "built without MPI (libopenmpi-dev not found)";

@@ -22,6 +22,12 @@ target_link_libraries(bench_spectrum PRIVATE rheochaos::rheochaos benchmark::ben
 # λ₁ of the model to the issue's 5 % / 0.005 targets; the validation systems.
 add_executable(bench_lyapunov bench_lyapunov.cpp)
 target_link_libraries(bench_lyapunov PRIVATE rheochaos::rheochaos benchmark::benchmark_main)
+# Cost per step against the grid size as a CSV (instructions by perf_event_open; Linux).
+add_executable(bench_pde_cost bench_pde_cost.cpp)
+target_link_libraries(bench_pde_cost PRIVATE rheochaos::rheochaos)
+# Accuracy per cost (limit cycle, growth rate, long-time statistics) as a CSV.
+add_executable(bench_pde_accuracy bench_pde_accuracy.cpp)
+target_link_libraries(bench_pde_accuracy PRIVATE rheochaos::rheochaos)
 # A small sweep on 1 and 2 threads (speed-up of the dynamic scheduler).
 add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE rheochaos::rheochaos benchmark::benchmark_main)

@@ -1,7 +1,10 @@
 // A small (φ, σ₀) sweep on 1 and 2 worker threads (issue 9, "Performance": near-linear speed-up
-// from 1 to 2 workers). 4 × 4 points, φ ∈ [0.79, 0.81], σ₀ log-spaced over [0.01, 1], L = 10,
-// Γ = 1e-3, walls, fd2, 32 grid points, transient 50, averaging 100–200: a scaled-down version of
-// the issue's 32 × 32 sweep (128 points, t = 2000), whose numbers are in notes/sweep.md.
+// from 1 to 2 workers). 4 × 4 points, φ ∈ [0.79, 0.7975], σ₀ log-spaced over [0.05, 0.3] (flow
+// everywhere: stationary below φ_c, periodic in the unstable window), L = 10, Γ = 1e-3, walls,
+// fd2, 32 grid points, transient 50, averaging 100–200: a scaled-down version of the issue's
+// 32 × 32 sweep (128 points, t = 2000), whose numbers are in notes/sweep.md. (Jammed starts are
+// left out: with the default relaxation their tangent integration is orders of magnitude slower,
+// and one such task decides the wall time whatever the scheduling; notes/sweep.md.)
 // Counters: tasks, tasks_per_s, and per class the rows.
 #include <benchmark/benchmark.h>
 
@@ -19,8 +22,8 @@ sweep::Settings small_sweep() {
   s.base.problem.model.Gamma = 1e-3;
   s.base.grid.length = 10;
   s.base.grid.points = 32;
-  s.grid.x = sweep::parse_axis("phi:0.79:0.81:4");
-  s.grid.y = sweep::parse_axis("sigma:0.01:1:4:log");
+  s.grid.x = sweep::parse_axis("phi:0.79:0.7975:4");
+  s.grid.y = sweep::parse_axis("sigma:0.05:0.3:4:log");
   s.classification.lyapunov.transient = 50;
   s.classification.lyapunov.min_time = 100;
   s.classification.lyapunov.max_time = 200;

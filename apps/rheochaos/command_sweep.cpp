@@ -66,6 +66,8 @@ void register_sweep(CLI::App& app, Registry& registry) {
   sub->add_flag("--merge", o.merge, "Job array: join the --task-count complete task files into DIR/sweep.csv")->group(group);
   sub->add_option("--sample-interval", o.classification.sample_interval, "Time between samples of <gdot> (0: 2 pi/(20 onset frequency))")
       ->check(Finite)->capture_default_str()->group("Lyapunov");
+  sub->add_option("--max-steps", o.classification.lyapunov.integrator.max_steps, "Steps per QR interval; a run needing more is a failed row")
+      ->capture_default_str()->group("Lyapunov");
   sub->add_option("--progress", o.progress, "Progress bar on stderr: auto (if a terminal) | always | never")
       ->check(CLI::IsMember({"auto", "always", "never"}))->capture_default_str()->group(group);
   for (auto* option : sub->get_options()) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);

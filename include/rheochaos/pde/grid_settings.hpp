@@ -10,6 +10,9 @@
 namespace rheochaos::pde {
 
 struct GridSettings {
+  // bench/bench_pde_accuracy.cpp (notes/pde-benchmark.md, 23 Dec 2026): fd4 with 100 points
+  // meets the same 1e-4 / two-standard-error criteria as this default 1.9× cheaper; not
+  // switched yet (python/rheochaos' integrate() states these defaults in its signature).
   Scheme scheme = Scheme::fd2;
   int points = 200;      // grid nodes (bounded: n = points − 1 intervals; periodic: n = points)
   double length = 10.0;  // L > 0

@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "json_to_python.hpp"
+#include "lyapunov_args.hpp"
 #include "numpy_arrays.hpp"
 #include "python_callbacks.hpp"
 #include "rheochaos/analysis/lyapunov.hpp"
@@ -24,25 +25,6 @@ namespace py = pybind11;
 
 namespace rheochaos::python {
 namespace {
-
-// The lyapunov flags (--transient, --t-max, --t-min, --tolerance, --absolute-tolerance,
-// --qr-interval, --blocks); None keeps the command's default.
-struct LyapunovArgs {
-  std::optional<int> exponents;
-  std::optional<double> transient, t_max, t_min, tolerance, absolute_tolerance, qr_interval;
-  std::optional<int> blocks;
-
-  void apply(analysis::LyapunovSettings& s) const {
-    if (exponents) s.exponents = *exponents;
-    if (transient) s.transient = *transient;
-    if (t_max) s.max_time = *t_max;
-    if (t_min) s.min_time = *t_min;
-    if (tolerance) s.relative_tolerance = *tolerance;
-    if (absolute_tolerance) s.absolute_tolerance = *absolute_tolerance;
-    if (qr_interval) s.qr_interval = *qr_interval;
-    if (blocks) s.blocks = *blocks;
-  }
-};
 
 analysis::LyapunovObserver progress_observer(PythonCallbacks& callbacks) {
   return [&callbacks](const analysis::LyapunovProgress& p) {
@@ -73,16 +55,7 @@ py::dict finish(const nlohmann::json& report, const PythonCallbacks& callbacks) 
 }  // namespace
 
 void bind_analysis(py::module_& m) {
-  py::class_<LyapunovArgs>(m, "LyapunovArgs")
-      .def(py::init<>())
-      .def_readwrite("exponents", &LyapunovArgs::exponents)
-      .def_readwrite("transient", &LyapunovArgs::transient)
-      .def_readwrite("t_max", &LyapunovArgs::t_max)
-      .def_readwrite("t_min", &LyapunovArgs::t_min)
-      .def_readwrite("tolerance", &LyapunovArgs::tolerance)
-      .def_readwrite("absolute_tolerance", &LyapunovArgs::absolute_tolerance)
-      .def_readwrite("qr_interval", &LyapunovArgs::qr_interval)
-      .def_readwrite("blocks", &LyapunovArgs::blocks);
+  bind_lyapunov_args(m);
 
   m.def(
       "_lyapunov",

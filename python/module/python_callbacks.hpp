@@ -6,7 +6,9 @@
 // the library polls: the run ends cleanly at its next check (and checkpoints where it writes
 // files); the Python wrapper raises the exception with the state reached attached.
 //
-// Construct and destroy with the GIL held; call() with it released.
+// Construct and destroy with the GIL held; call() with it released (from any thread: Python's
+// signal handlers run only in the main thread, so a run whose callbacks come from worker
+// threads has its calling thread call check_signals()).
 #include <pybind11/pybind11.h>
 
 #include <atomic>
@@ -29,6 +31,14 @@ class PythonCallbacks {
     } catch (pybind11::error_already_set& e) {
       keep(e);
     }
+  }
+
+  // With the GIL held, in the thread Python runs signal handlers in (the main thread): a
+  // KeyboardInterrupt (or another handler's exception) is kept and stops the run.
+  void check_signals() {
+    if (stop_.load() || PyErr_CheckSignals() == 0) return;
+    pybind11::error_already_set e;
+    keep(e);
   }
 
   [[nodiscard]] const std::atomic<bool>* stop_flag() const { return &stop_; }

@@ -8,6 +8,7 @@ returns a dict with the fields of the command's ``--json`` output.
     stability, flowcurve, phase_diagram     linear stability (stability, flowcurve, phase-diagram)
     integrate                               a run of the model in time (integrate)
     lyapunov, classify                      Lyapunov exponents, classification of a run
+    sweep                                   classified runs over a grid (sweep)
     spectrum                                power spectrum of a time series (spectrum)
     fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
     dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
@@ -303,6 +304,77 @@ lyapunov.__doc__ = lyapunov.__doc__.replace("{doc}", _LYAPUNOV_DOC)
 classify.__doc__ = classify.__doc__.replace("{doc}", _LYAPUNOV_DOC)
 
 
+def _read_sweep_file(path: str) -> dict:
+    """The rows of a sweep file as columns: NumPy arrays of its numbers, lists of its texts."""
+    import numpy as np
+
+    columns = list(_core._sweep_columns())
+    rows = []
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            cells = line.rstrip("\n").split(",")
+            if cells == columns:
+                continue
+            rows.append(cells)
+    table = {}
+    for k, name in enumerate(columns):
+        values = [r[k] for r in rows]
+        try:
+            table[name] = np.array([float(v) for v in values])
+        except ValueError:
+            table[name] = values
+    return table
+
+
+def sweep(x: str, y: Optional[str] = None, output: Union[str, "os.PathLike[str]", None] = None, seeds: int = 1,
+          resume: bool = False, threads: int = 0, task_index: int = 0, task_count: int = 1, merge: bool = False,
+          phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
+          rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
+          amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+          rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, sample_interval: float = 0.0,
+          max_steps: Optional[int] = None, exponents: Optional[int] = None, transient: Optional[float] = None,
+          t_max: Optional[float] = None, t_min: Optional[float] = None, tolerance: Optional[float] = None,
+          absolute_tolerance: Optional[float] = None, qr_interval: Optional[float] = None,
+          blocks: Optional[int] = None, observer: Optional[Callable[[dict], Any]] = None,
+          **model_kwargs: Any) -> dict:
+    """Classifies the model's runs over a grid, as ``rheochaos sweep --json``: axes ``x`` and
+    optionally ``y`` as 'NAME:FIRST:LAST:POINTS[:lin|log]' (NAME phi | sigma | gamma | length),
+    ``seeds`` initial conditions per point; every parameter not on an axis from the run
+    arguments (those of classify; ``initial='jammed'`` starts every point jammed, otherwise
+    stationary flow where it exists). Rows go into ``output``/sweep.csv as they finish
+    (``resume=True`` keeps the rows there and computes the others), on ``threads`` worker
+    threads (0: every core); a job array: ``task_index`` of ``task_count``, then ``merge=True``.
+
+{doc}
+
+    Returns the command's --json fields (file, fingerprint, tasks, resumed, computed,
+    complete, stopped, workers, seconds, classes, ...) plus ``rows``: the file's columns (task,
+    point, ix, iy, seed, phi, sigma, gamma, length, initial, status, class, period, lambda1,
+    ..., notes) as NumPy arrays (numbers) or lists (texts). ``observer(row)`` is called as each
+    row is written (a dict, from one worker thread at a time, with the GIL taken for it).
+    Ctrl-C stops the sweep after the rows under way (they are in the file: continue with
+    ``resume=True``) and raises KeyboardInterrupt with ``.result``.
+    """
+    if output is None:
+        raise ValueError("sweep needs output=DIR (the rows go into DIR/sweep.csv)")
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, plate_mass=plate_mass, rate=rate, length=length, initial=initial,
+                     perturbation=perturbation, amplitude=amplitude, mode=mode, seed=seed, points=points,
+                     scheme=scheme, rtol=rtol, atol=atol, max_step=max_step)
+    args = _lyapunov_args(exponents=exponents, transient=transient, t_max=t_max, t_min=t_min, tolerance=tolerance,
+                          absolute_tolerance=absolute_tolerance, qr_interval=qr_interval, blocks=blocks)
+    result = _core._sweep(model_spec, spec, args, sample_interval, max_steps, x, "" if y is None else y, seeds,
+                          os.fspath(output), bool(resume), task_index, task_count, bool(merge), threads, observer)
+    if result.get("file") and os.path.isfile(result["file"]):
+        result["rows"] = _read_sweep_file(result["file"])
+    return _raise_interrupt(result)
+
+
+sweep.__doc__ = sweep.__doc__.replace("{doc}", _LYAPUNOV_DOC)
+
+
 def _curve_input(curve: Any, phi: Optional[float]) -> Any:
     import numpy as np
 
@@ -575,4 +647,4 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
            "fit_flowcurve", "fit_gamma", "FitError",
-           "dem_shear", "dem_flowcurve", "dem_stress"]
+           "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]

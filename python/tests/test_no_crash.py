@@ -28,6 +28,7 @@ BASES = {
     "dem_shear": "dict(particles=60, threads=1, strain=0.02, transient=0.01, observer=stop)",
     "dem_flowcurve": "dict(particles=60, threads=1, rates=[0.05], strain=0.02, transient=0.01, observer=stop)",
     "dem_stress": "dict(particles=100, threads=1, t_end=0.5, observer=stop)",
+    "sweep": "dict(x='sigma:0.1:0.2:2', output='out', points=20, transient=1.0, t_max=2.0, t_min=1.0, threads=1, observer=stop)",
 }
 
 SCRIPT = """
@@ -66,7 +67,7 @@ print(calls)
 # script runs in a temporary directory.
 SKIP = {"observer", "model_kwargs"}
 MODEL_ARGUMENTS = ["gamma", "b", "phi_eta", "relaxation", "law"]
-TAKES_MODEL = {"stability", "flowcurve", "phase_diagram", "integrate", "lyapunov", "classify"}
+TAKES_MODEL = {"stability", "flowcurve", "phase_diagram", "integrate", "lyapunov", "classify", "sweep"}
 
 
 @pytest.mark.parametrize("name", sorted(BASES))

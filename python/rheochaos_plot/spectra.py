@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Power spectra C(omega) at increasing stress, shifted vertically (like the paper's Fig. 6).
 
 Reads the spectrum.csv that `rheochaos spectrum FILE --output DIR` writes into DIR (columns

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Spatially averaged strain rate <gdot>(t) of one or more runs (paper Fig. 3, model part).
 
 Reads the time-series CSV of each run (`rheochaos integrate --output DIR` writes
@@ -87,7 +87,7 @@ def main(argv=None):
                          "mathtext.fontset": "cm", "xtick.direction": "in", "ytick.direction": "in",
                          "xtick.top": True, "ytick.right": True})
     n = len(runs)
-    fig, axes = plt.subplots(n, 1, figsize=(6.4, 0.95 * n + 0.9), sharex=True, squeeze=False)
+    fig, axes = plt.subplots(n, 1, figsize=(6.4, 0.95 * n + 0.9 + (0.6 if n == 1 else 0.0)), sharex=True, squeeze=False)
     axes = axes[:, 0]
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, n))
     t_lo = min(c["t"][0] for _, _, c in runs) if args.t_min is None else args.t_min
@@ -117,7 +117,10 @@ def main(argv=None):
         ax.tick_params(labelsize=7.5)
     axes[-1].set_xlim(t_lo, t_hi)
     axes[-1].set_xlabel(r"time $t$")
-    fig.supylabel(r"spatial mean strain rate $\langle\dot\gamma\rangle(t)$", fontsize=9, x=0.015)
+    if n == 1:  # one panel: its own label, which fits its height
+        axes[0].set_ylabel(r"$\langle\dot\gamma\rangle(t)$", fontsize=9)
+    else:
+        fig.supylabel(r"spatial mean strain rate $\langle\dot\gamma\rangle(t)$", fontsize=9, x=0.015)
     first = runs[0][1]
     title = args.title
     if title is None:

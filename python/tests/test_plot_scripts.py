@@ -1,0 +1,40 @@
+"""The plotting scripts: each has a working --help (Debian's interpreter, no traceback), and the
+DEM flow-curve and stress-map figures are drawn from directories the Python runs write."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import rheochaos
+
+SCRIPTS = sorted((Path(__file__).resolve().parents[1] / "rheochaos_plot").glob("[a-z]*.py"))
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.name)
+def test_every_script_has_a_working_help(script):
+    assert script.read_text(encoding="utf-8").startswith("#!/usr/bin/python3\n"), "Debian's interpreter"
+    r = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0 and "Traceback" not in r.stderr, r.stderr
+    assert len(r.stdout) > 100
+
+
+def run_script(*args):
+    script = Path(__file__).resolve().parents[1] / "rheochaos_plot" / "dem_plots.py"
+    r = subprocess.run([sys.executable, str(script), *map(str, args)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    return Path(r.stdout.strip())
+
+
+@pytest.mark.parametrize("kwargs", [dict(rates=[0.02, 0.05], strain=0.1, transient=0.05),
+                                    dict(sigmas=[0.005, 0.01], time_per_point=10.0)], ids=["rate", "stress"])
+def test_dem_flow_curve_figure(kwargs, tmp_path):
+    rheochaos.dem_flowcurve(particles=60, threads=1, output=tmp_path, **kwargs)
+    png = run_script("flowcurve", tmp_path)
+    assert png == tmp_path / "flowcurve.png" and png.stat().st_size > 10000
+
+
+def test_stress_map_figure(tmp_path):
+    rheochaos.dem_stress(particles=200, threads=1, t_end=4.0, fields_every=2.0, map_cells=6, output=tmp_path)
+    png = run_script("map", tmp_path)
+    assert png.is_file() and png.stat().st_size > 10000

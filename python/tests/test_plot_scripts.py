@@ -1,5 +1,6 @@
 """The plotting scripts: each has a working --help (Debian's interpreter, no traceback), and the
-DEM flow-curve and stress-map figures are drawn from directories the Python runs write."""
+DEM flow-curve, stress-map and space-time figures are drawn from directories the Python runs
+write."""
 import subprocess
 import sys
 from pathlib import Path
@@ -38,3 +39,16 @@ def test_stress_map_figure(tmp_path):
     rheochaos.dem_stress(particles=200, threads=1, t_end=4.0, fields_every=2.0, map_cells=6, output=tmp_path)
     png = run_script("map", tmp_path)
     assert png.is_file() and png.stat().st_size > 10000
+
+
+def test_space_time_figure_from_fields_h5(tmp_path):
+    rheochaos.integrate(t_end=10.0, points=30, output_interval=0.5, output=tmp_path)
+    script = Path(__file__).resolve().parents[1] / "rheochaos_plot" / "space_time.py"
+    r = subprocess.run([sys.executable, str(script), str(tmp_path), "--t-min", "2"], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 0, r.stderr
+    png = Path(r.stdout.strip())
+    assert png == tmp_path / "space_time_sigma.png" and png.stat().st_size > 10000
+    bad = subprocess.run([sys.executable, str(script), str(tmp_path), "--quantity", "pressure"], capture_output=True,
+                         text=True, timeout=60)
+    assert bad.returncode == 2 and "sigma,w,gdot" in bad.stderr and "Traceback" not in bad.stderr

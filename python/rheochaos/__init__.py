@@ -143,7 +143,7 @@ def _raise_interrupt(result: dict) -> dict:
 def integrate(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
               rate: Optional[float] = None, length: float = 10.0, t_end: float = 100.0,
               initial: Union[str, "os.PathLike[str]"] = "flow", perturbation: str = "random",
-              amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+              amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
               integrator: str = "cvode", linear_solver: str = "auto", krylov_dimension: int = 10,
               rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, output_interval: float = 1.0,
               output: Union[str, "os.PathLike[str]", None] = None, field_every: int = 1,
@@ -240,7 +240,7 @@ def _lyapunov_args(**kwargs: Any) -> Any:
 
 def lyapunov(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
              rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
-             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
              rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, system: str = "model", size: int = 40,
              forcing: float = 8.0, exponents: Optional[int] = None, transient: Optional[float] = None,
              t_max: Optional[float] = None, t_min: Optional[float] = None, tolerance: Optional[float] = None,
@@ -271,7 +271,7 @@ def lyapunov(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_
 
 def classify(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
              rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
-             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
              rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, sample_interval: float = 0.0,
              exponents: Optional[int] = None, transient: Optional[float] = None, t_max: Optional[float] = None,
              t_min: Optional[float] = None, tolerance: Optional[float] = None,

@@ -10,11 +10,12 @@
 namespace rheochaos::pde {
 
 struct GridSettings {
-  // bench/bench_pde_accuracy.cpp (notes/pde-benchmark.md, 23 Dec 2026): fd4 with 100 points
-  // meets the same 1e-4 / two-standard-error criteria as this default 1.9× cheaper; not
-  // switched yet (python/rheochaos' integrate() states these defaults in its signature).
-  Scheme scheme = Scheme::fd2;
-  int points = 200;      // grid nodes (bounded: n = points − 1 intervals; periodic: n = points)
+  // Default: the cheapest grid of bench/bench_pde_accuracy.cpp meeting 1e-4 relative accuracy
+  // in the L = 10 limit cycle's period and orbit average and the lowest mode's growth rate, and
+  // the L = 60 statistics within two standard errors, at rtol 1e-6 (notes/pde-benchmark.md,
+  // 23 Dec 2026: fd4 with 100 points, 1.9× cheaper than the former fd2 with 200 points).
+  Scheme scheme = Scheme::fd4;
+  int points = 100;      // grid nodes (bounded: n = points − 1 intervals; periodic: n = points)
   double length = 10.0;  // L > 0
 
   // Throws std::invalid_argument naming the value: L ≤ 0 or not finite, fewer than 2 or more

@@ -42,7 +42,7 @@ runs = []
 for sigma in sigmas:
     t0 = time.monotonic()
     runs.append(rheochaos.integrate(phi=phi, sigma=float(sigma), gamma=gamma, length=length, points=points,
-                                    t_end=t_end, output_interval=0.1, fields=1))
+                                    scheme="fd2", t_end=t_end, output_interval=0.1, fields=1))
     r = runs[-1]
     print(f"sigma0 = {sigma:.4f}: <gdot> = {r['mean_gdot']:.5f} +- {r['std_gdot']:.5f} over the second half, "
           f"{r['steps']} steps, {time.monotonic() - t0:.1f} s")

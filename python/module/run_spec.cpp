@@ -27,6 +27,12 @@ RunSpec::RunSpec() {
   points = run.grid.points;
   krylov_dimension = run.solver.krylov_dimension;
   seed = p.initial.perturbation.seed;
+  bc = model::to_string(p.bc);
+  initial = p.initial.state == pde::InitialState::jammed ? "jammed" : "flow";
+  perturbation = pde::to_string(p.initial.perturbation.kind);
+  scheme = pde::to_string(run.grid.scheme);
+  integrator = pde::to_string(run.solver.integrator);
+  linear_solver = pde::to_string(run.solver.linear_solver);
 }
 
 pde::Run to_run(const model::ModelSpec& model, const RunSpec& s) {

@@ -16,8 +16,7 @@ namespace rheochaos::python {
 struct RunSpec {
   RunSpec();  // the defaults of a default pde::Run
   double phi, sigma, plate_mass, rate, length, amplitude, rtol, atol, max_step, t_end, output_interval;
-  std::string bc = "walls", initial = "flow", perturbation = "random", scheme = "fd2", integrator = "cvode",
-              linear_solver = "auto";
+  std::string bc, initial, perturbation, scheme, integrator, linear_solver;
   int mode, points, krylov_dimension;
   std::uint64_t seed;
 };

@@ -289,7 +289,7 @@ def classify(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_
 
 {doc}
 
-    ``observer``, Ctrl-C and errors as for lyapunov().
+    ``observer``, Ctrl-C (KeyboardInterrupt with ``.result``) and errors as for lyapunov().
     """
     model_spec, _ = _split(dict(model_kwargs))
     spec = _run_spec(phi=phi, sigma=sigma, bc=bc, plate_mass=plate_mass, rate=rate, length=length, initial=initial,
@@ -332,7 +332,7 @@ def sweep(x: str, y: Optional[str] = None, output: Union[str, "os.PathLike[str]"
           resume: bool = False, threads: int = 0, task_index: int = 0, task_count: int = 1, merge: bool = False,
           phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
           rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
-          amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+          amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
           rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, sample_interval: float = 0.0,
           max_steps: Optional[int] = None, exponents: Optional[int] = None, transient: Optional[float] = None,
           t_max: Optional[float] = None, t_min: Optional[float] = None, tolerance: Optional[float] = None,

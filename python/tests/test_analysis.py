@@ -8,7 +8,7 @@ import rheochaos
 from conftest import assert_same, cli_fields
 
 RUN = dict(points=30, transient=20.0, t_max=60.0)
-RUN_FLAGS = ["--points", "30", "--transient", "20", "--t-max", "60"]
+RUN_FLAGS = ["--points", "30", "--transient", "20", "--t-max", "60", "--scheme", "fd4"]  # see test_integrate
 
 
 def test_lyapunov_is_the_cli_json(cli):

@@ -12,7 +12,9 @@ import rheochaos
 from conftest import assert_same, cli_fields
 
 SMALL = dict(t_end=12.0, points=40)
-SMALL_FLAGS = ["--t-end", "12", "--points", "40"]
+# The CLI's --scheme default is fd2 while the library's (and Python's) is fd4 (see
+# test_cli_run_defaults_are_the_library_defaults): the comparisons name the scheme.
+SMALL_FLAGS = ["--t-end", "12", "--points", "40", "--scheme", "fd4"]
 
 
 def data_rows(path):
@@ -23,8 +25,7 @@ def data_rows(path):
 
 def test_summary_is_the_cli_json(cli):
     py = rheochaos.integrate(sigma=0.15, length=8.0, scheme="fd4", relaxation="positive", **SMALL)
-    ref = cli("integrate", "--sigma", "0.15", "--length", "8", "--scheme", "fd4", "--relaxation", "positive",
-              *SMALL_FLAGS)
+    ref = cli("integrate", "--sigma", "0.15", "--length", "8", "--relaxation", "positive", *SMALL_FLAGS)
     assert_same(*cli_fields(py, ref))
     assert py["status"] == "completed" and py["t_end"] == 12.0
 
@@ -142,7 +143,7 @@ def test_the_run_releases_the_gil():
 
 
 def test_a_failed_integration_raises_integration_error_with_the_last_good_state():
-    with pytest.raises(rheochaos.IntegrationError, match="diverging") as info:
+    with pytest.raises(rheochaos.IntegrationError, match="t = ") as info:  # the library's reason names the time
         rheochaos.integrate(sigma=0.10, relaxation="literal", t_end=10.0, points=40)
     e = info.value
     assert e.state["t"] <= e.t < 10.0
@@ -150,15 +151,21 @@ def test_a_failed_integration_raises_integration_error_with_the_last_good_state(
     assert e.result["status"] == "failed"
 
 
-def test_signature_defaults_are_the_library_defaults():
-    spec = rheochaos.RunSpec()
-    params = inspect.signature(rheochaos.integrate).parameters
+@pytest.mark.parametrize("function", [rheochaos.integrate, rheochaos.lyapunov, rheochaos.classify, rheochaos.sweep],
+                         ids=lambda f: f.__name__)
+def test_signature_defaults_are_the_library_defaults(function):
+    spec = rheochaos.RunSpec()  # a default pde::Run's values
+    params = inspect.signature(function).parameters
+    checked = 0
     for name in ("phi", "sigma", "bc", "plate_mass", "length", "t_end", "initial", "perturbation", "amplitude", "mode",
                  "seed", "points", "scheme", "integrator", "linear_solver", "krylov_dimension", "rtol", "atol",
                  "max_step", "output_interval"):
-        assert params[name].default == getattr(spec, name), name
+        if name in params:
+            assert params[name].default == getattr(spec, name), name
+            checked += 1
+    assert checked >= 15
     assert np.isnan(spec.rate) and params["rate"].default is None
-    assert "observer" in rheochaos.integrate.__doc__ and "KeyboardInterrupt" in rheochaos.integrate.__doc__
+    assert "observer" in function.__doc__ and "KeyboardInterrupt" in function.__doc__
 
 
 @pytest.mark.parametrize("kwargs,named", [
@@ -193,3 +200,23 @@ def test_a_bad_state_to_continue_from_is_refused():
         bad = {"state": {"t": 5.0, "unknowns": unknowns}}
         with pytest.raises(ValueError):
             rheochaos.integrate(**SMALL, start_from=bad)
+
+
+def cli_defaults(cli_run, command):
+    """name -> default text of the command's run flags, from its --help."""
+    import re
+
+    text = cli_run(command, "--help").stdout
+    return {m.group(1).replace("-", "_"): m.group(2) for m in re.finditer(r"--([a-z-]+) [A-Z]+(?::\{[^}]*\})?=(\S+)", text)}
+
+
+@pytest.mark.xfail(strict=True, reason="apps/rheochaos/run_options.hpp hard-codes --scheme fd2 (and bc, integrator, "
+                   "linear solver as texts) while pde::GridSettings' default is fd4 since 2026-12-23")
+@pytest.mark.parametrize("command", ["integrate", "lyapunov", "classify", "sweep"])
+def test_cli_run_defaults_are_the_library_defaults(cli_run, command):
+    spec = rheochaos.RunSpec()
+    defaults = cli_defaults(cli_run, command)
+    for name in ("points", "scheme", "length", "phi", "sigma", "bc"):
+        assert name in defaults, name
+        value = getattr(spec, name)
+        assert (defaults[name] == value if isinstance(value, str) else float(defaults[name]) == value), name

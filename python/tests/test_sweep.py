@@ -10,7 +10,7 @@ import rheochaos
 from conftest import assert_same, cli_fields
 
 RUN = dict(points=20, transient=10.0, t_max=20.0, t_min=10.0)
-RUN_FLAGS = ["--points", "20", "--transient", "10", "--t-max", "20", "--t-min", "10"]
+RUN_FLAGS = ["--points", "20", "--transient", "10", "--t-max", "20", "--t-min", "10", "--scheme", "fd4"]  # see test_integrate
 
 
 def data_rows(path):

@@ -5,6 +5,18 @@ Every function calls the same library entry points as the ``rheochaos`` command-
 keyword arguments are named like the command's flags (``--plate-mass`` -> ``plate_mass``) and it
 returns a dict with the fields of the command's ``--json`` output.
 
+    stability, flowcurve, phase_diagram     linear stability (stability, flowcurve, phase-diagram)
+    integrate                               a run of the model in time (integrate)
+    lyapunov, classify                      Lyapunov exponents, classification of a run
+    spectrum                                power spectrum of a time series (spectrum)
+    fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
+    dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
+
+Runs return their series and states as NumPy arrays too, take ``observer`` callables, release
+the GIL while they run and stop on Ctrl-C (KeyboardInterrupt, with the result reached attached
+as ``.result``; checkpointed where an ``output`` directory was given). A failed integration
+raises IntegrationError, a fit without a valid model FitError.
+
 Model keyword arguments, accepted by every function that uses the model (defaults in brackets):
     b [1], c [1], gamma [1e-3]      flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2,
                                     relaxation constant Gamma
@@ -131,7 +143,7 @@ def _raise_interrupt(result: dict) -> dict:
 def integrate(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
               rate: Optional[float] = None, length: float = 10.0, t_end: float = 100.0,
               initial: Union[str, "os.PathLike[str]"] = "flow", perturbation: str = "random",
-              amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+              amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
               integrator: str = "cvode", linear_solver: str = "auto", krylov_dimension: int = 10,
               rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, output_interval: float = 1.0,
               output: Union[str, "os.PathLike[str]", None] = None, field_every: int = 1,
@@ -228,7 +240,7 @@ def _lyapunov_args(**kwargs: Any) -> Any:
 
 def lyapunov(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
              rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
-             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
              rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, system: str = "model", size: int = 40,
              forcing: float = 8.0, exponents: Optional[int] = None, transient: Optional[float] = None,
              t_max: Optional[float] = None, t_min: Optional[float] = None, tolerance: Optional[float] = None,
@@ -259,7 +271,7 @@ def lyapunov(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_
 
 def classify(phi: float = 0.7975, sigma: float = 0.17, bc: str = "walls", plate_mass: float = 1.0,
              rate: Optional[float] = None, length: float = 10.0, initial: str = "flow", perturbation: str = "random",
-             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 200, scheme: str = "fd2",
+             amplitude: float = 1e-3, mode: int = 1, seed: int = 1, points: int = 100, scheme: str = "fd4",
              rtol: float = 1e-6, atol: float = 1e-9, max_step: float = 0.0, sample_interval: float = 0.0,
              exponents: Optional[int] = None, transient: Optional[float] = None, t_max: Optional[float] = None,
              t_min: Optional[float] = None, tolerance: Optional[float] = None,

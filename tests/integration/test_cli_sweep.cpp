@@ -90,13 +90,44 @@ TEST(CliSweep, KilledAndResumedEqualsAnUninterruptedRun) {
   EXPECT_EQ(other.err_lines(), 1);
 }
 
+TEST(CliSweep, SigintStopsWithExit130AndTheRowsKept) {
+  const auto dir = rheochaos::testing::temp_dir("cli-sweep-int");
+  const auto rc_file = dir / "rc", pid_file = dir / "pid";
+  std::system(("(" + cli + " sweep " + flags + " --seeds 3 --threads 1 --output " + dir.string() + " > " +
+               (dir / "out").string() + " 2>&1 & echo $! > " + pid_file.string() + "; wait $!; echo $? > " +
+               rc_file.string() + ") &").c_str());
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((!std::filesystem::exists(pid_file) || rows_in(dir / "sweep.csv") < 1) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ::kill(std::stoi(slurp(pid_file)), SIGINT);
+  while (slurp(rc_file).empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const auto rows = rows_in(dir / "sweep.csv");
+  ASSERT_LT(rows, 12u) << "finished before the signal";
+  EXPECT_EQ(slurp(rc_file), "130\n") << slurp(dir / "out");
+  EXPECT_NE(slurp(dir / "out").find("stopped: --resume continues"), std::string::npos) << slurp(dir / "out");
+  const auto resumed = run_shell(cli + " sweep " + flags + " --seeds 3 --resume --json --output " + dir.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(json::parse(resumed.out).at("resumed").get<std::size_t>(), rows);
+}
+
 // Why the MPI tests cannot run here, or empty.
 std::string mpi_missing() {
   if (!rheochaos::sweep::mpi_available()) return "built without MPI (libopenmpi-dev not found)";
   if (run_shell("command -v mpirun").exit_code != 0) return "mpirun is not installed (openmpi-bin)";
   return "";
 }
-const std::string mpirun = "mpirun --allow-run-as-root --oversubscribe ";
+#if defined(__SANITIZE_ADDRESS__)
+// MPI_Finalize dlcloses Open MPI's plugins, so LeakSanitizer cannot attribute their allocations
+// ("<unknown module>") and no suppression can name them: leak checking is off for the ranks,
+// memory errors stay fatal. (The same sweep code runs leak-checked in every non-MPI test.)
+const std::string mpi_env = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict_string_checks=1 ";
+#else
+const std::string mpi_env;
+#endif
+const std::string mpirun = mpi_env + "mpirun --allow-run-as-root --oversubscribe ";
 
 TEST(CliSweep, MpirunWithTwoRanksWritesTheSerialFile) {
   if (const auto why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;

@@ -1,5 +1,6 @@
 #include "rheochaos/io/row_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 #include <system_error>
@@ -21,6 +22,45 @@ std::string join(const std::vector<std::string>& cells) {
 }
 
 bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
+
+// The "name=value" words of a metadata value (settings are written as such words).
+std::vector<std::string> assignments(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char ch : text + " ") {
+    if (ch == ' ' || ch == ';') {
+      if (word.find('=') != std::string::npos) words.push_back(word);
+      word.clear();
+    } else {
+      word += ch;
+    }
+  }
+  return words;
+}
+
+// What differs between the stored metadata and this writer's, as "a=1 there, a=2 here" for
+// name=value words, else the key; at most a few, e.g. "max_time=2000 there, max_time=21 here".
+std::string differences(const Metadata& there, const Metadata& here) {
+  std::vector<std::string> found;
+  for (const auto& [key, value] : here) {
+    const auto it = std::find_if(there.begin(), there.end(), [&](const auto& kv) { return kv.first == key; });
+    if (key == "git" || key == "rheochaos_version") continue;  // provenance: not the settings
+    if (it == there.end() || it->second == RowLog::sanitise_cell(value)) continue;
+    const auto a = assignments(it->second), b = assignments(RowLog::sanitise_cell(value));
+    bool named = false;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+      if (a[i] != b[i]) {
+        found.push_back(a[i] + " there, " + b[i] + " here");
+        named = true;
+      }
+    }
+    if (!named) found.push_back(key + " differs");
+  }
+  std::string text;
+  for (std::size_t i = 0; i < std::min<std::size_t>(found.size(), 4); ++i) text += (i ? "; " : "") + found[i];
+  if (found.size() > 4) text += "; …";
+  return text;
+}
 
 }  // namespace
 
@@ -105,7 +145,12 @@ void RowLog::read_back() {
     complete_end = pos;
     if (!columns_seen && starts_with(line, "#")) {
       if (starts_with(line, format_key)) format = line.substr(format_key.size());
-      if (starts_with(line, fingerprint_key)) fingerprint = line.substr(fingerprint_key.size());
+      if (starts_with(line, fingerprint_key)) {
+        fingerprint = line.substr(fingerprint_key.size());
+      } else if (!starts_with(line, format_key) && starts_with(line, "# ")) {
+        const auto colon = line.find(": ");
+        if (colon != std::string_view::npos) stored.emplace_back(line.substr(2, colon - 2), line.substr(colon + 2));
+      }
       continue;
     }
     if (!columns_seen) {
@@ -113,8 +158,10 @@ void RowLog::read_back() {
         throw std::invalid_argument(name + " is not a table of format '" + header_.format + "' (found '" + format + "')");
       }
       if (fingerprint != header_.fingerprint) {
-        throw FingerprintMismatch(name + " was written with other settings (fingerprint " + fingerprint +
-                                  ", these settings " + header_.fingerprint + "): give the same settings, or write elsewhere");
+        const auto what = differences(stored, header_.metadata);
+        throw FingerprintMismatch(name + " was written with other settings (" + (what.empty() ? "" : what + "; ") +
+                                  "fingerprint " + fingerprint + ", these settings " + header_.fingerprint +
+                                  "): give the same settings, or write elsewhere");
       }
       if (split_cells(line) != header_.columns) {
         throw std::invalid_argument(name + ": its columns '" + std::string(line) + "' are not '" + join(header_.columns) + "'");

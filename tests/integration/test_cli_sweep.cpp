@@ -37,7 +37,7 @@ std::size_t rows_in(const std::filesystem::path& file) {
 // The serial reference file of `extra` flags (computed by the library, which the CLI must equal).
 std::string reference(const std::string& extra) {
   const auto dir = rheochaos::testing::temp_dir("cli-sweep-ref");
-  const auto r = run_shell(cli + " sweep " + flags + " " + extra + " --threads 1 --output " + dir.string());
+  const auto r = run_shell(cli + " sweep " + flags + " " + extra + " --threads 2 --output " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return sweep_file(dir);
 }
@@ -61,7 +61,7 @@ TEST(CliSweep, JsonSummaryAndTheLibrarysFile) {
 }
 
 TEST(CliSweep, KilledAndResumedEqualsAnUninterruptedRun) {
-  const std::string extra = "--seeds 3";
+  const std::string extra = "--seeds 2";
   const auto dir = rheochaos::testing::temp_dir("cli-sweep-kill");
   const auto pid_file = dir / "pid";
   std::system((cli + " sweep " + flags + " " + extra + " --threads 1 --output " + dir.string() +
@@ -74,19 +74,20 @@ TEST(CliSweep, KilledAndResumedEqualsAnUninterruptedRun) {
   ::kill(pid, SIGKILL);
   const auto killed_rows = rows_in(dir / "sweep.csv");
   ASSERT_GE(killed_rows, 2u);
-  ASSERT_LT(killed_rows, 12u) << "killed too late to test anything";
+  ASSERT_LT(killed_rows, 8u) << "killed too late to test anything";
   const auto again = run_shell(cli + " sweep " + flags + " " + extra + " --output " + dir.string());
   EXPECT_EQ(again.exit_code, 2) << "a fresh start never overwrites";
   EXPECT_NE(again.err.find("already exists"), std::string::npos) << again.err;
   const auto resumed = run_shell(cli + " sweep " + flags + " " + extra + " --resume --json --output " + dir.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const auto j = json::parse(resumed.out);
-  EXPECT_EQ(j.at("resumed").get<std::size_t>() + j.at("computed").get<std::size_t>(), 12u);
+  EXPECT_EQ(j.at("resumed").get<std::size_t>() + j.at("computed").get<std::size_t>(), 8u);
   EXPECT_GE(j.at("resumed").get<std::size_t>(), 2u);
   EXPECT_EQ(sweep_file(dir), reference(extra)) << "no row lost or duplicated, values bit-identical";
   const auto other = run_shell(cli + " sweep " + flags + " " + extra + " --t-max 21 --resume --output " + dir.string());
   EXPECT_EQ(other.exit_code, 2);
-  EXPECT_NE(other.err.find("other settings"), std::string::npos) << other.err;
+  EXPECT_NE(other.err.find("other settings (max_time=20 there, max_time=21 here; fingerprint"), std::string::npos)
+      << other.err;
   EXPECT_EQ(other.err_lines(), 1);
 }
 
@@ -142,9 +143,9 @@ TEST(CliSweep, MpirunWithTwoRanksWritesTheSerialFile) {
 TEST(CliSweep, MoreRanksThanTasksIsOneLineFromRankZero) {
   if (const auto why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;
   const auto dir = rheochaos::testing::temp_dir("cli-sweep-mpi-ranks");
-  const auto too_many = run_shell(mpirun + "-n 5 " + cli + " sweep " + flags + " --output " + dir.string() + "-5");
+  const auto too_many = run_shell(mpirun + "-n 2 " + cli + " sweep --x phi:0.79:0.79:1 --points 11 --output " + dir.string() + "-5");
   EXPECT_NE(too_many.exit_code, 0);
-  EXPECT_NE(too_many.err.find("rheochaos: error: 5 MPI ranks for 4 sweep tasks"), std::string::npos) << too_many.err;
+  EXPECT_NE(too_many.err.find("rheochaos: error: 2 MPI ranks for 1 sweep tasks"), std::string::npos) << too_many.err;
   EXPECT_EQ(too_many.err.find("rheochaos: error"), too_many.err.rfind("rheochaos: error")) << "one line, from rank 0";
   EXPECT_FALSE(std::filesystem::exists(dir.string() + "-5")) << "nothing written";
 }

@@ -43,7 +43,9 @@ class RowLog {
     resume,  // read the existing file back (create it if there is none)
   };
 
-  // Throws std::invalid_argument (FingerprintMismatch for other settings; another format or other
+  // Throws std::invalid_argument (FingerprintMismatch for other settings, naming the first few
+  // name=value words of the metadata that differ, e.g. "max_time=2000 there, max_time=21 here";
+  // another format or other
   // columns; an existing file with Open::create), std::runtime_error for a file that cannot be
   // read or written, or whose complete lines are not rows of this table (naming the line).
   RowLog(std::filesystem::path path, RowLogHeader header, Open mode);

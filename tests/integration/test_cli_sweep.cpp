@@ -60,6 +60,20 @@ TEST(CliSweep, JsonSummaryAndTheLibrarysFile) {
   EXPECT_EQ(sweep_file(dir), sweep_file(lib_dir)) << "the command's settings are the library's";
 }
 
+TEST(CliSweep, AJobArrayMergesIntoTheSerialFile) {
+  const auto dir = rheochaos::testing::temp_dir("cli-sweep-array");
+  for (int i = 0; i < 2; ++i) {
+    const auto r = run_shell(cli + " sweep " + flags + " --task-count 2 --task-index " + std::to_string(i) +
+                             " --output " + dir.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / ("sweep.task-" + std::to_string(i) + "-of-2.csv")));
+  }
+  const auto merged = run_shell(cli + " sweep " + flags + " --task-count 2 --merge --json --output " + dir.string());
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(json::parse(merged.out).at("complete"), true);
+  EXPECT_EQ(sweep_file(dir), reference(""));
+}
+
 TEST(CliSweep, KilledAndResumedEqualsAnUninterruptedRun) {
   const std::string extra = "--seeds 2";
   const auto dir = rheochaos::testing::temp_dir("cli-sweep-kill");

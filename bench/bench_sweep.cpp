@@ -21,6 +21,7 @@ sweep::Settings small_sweep() {
   sweep::Settings s;
   s.base.problem.model.Gamma = 1e-3;
   s.base.grid.length = 10;
+  s.base.grid.scheme = pde::Scheme::fd2;
   s.base.grid.points = 32;
   s.grid.x = sweep::parse_axis("phi:0.79:0.7975:4");
   s.grid.y = sweep::parse_axis("sigma:0.05:0.3:4:log");

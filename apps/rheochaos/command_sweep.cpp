@@ -24,6 +24,7 @@ struct SweepOptions {
 };
 
 int run(SweepOptions& o) {
+  if (o.run.initial != "flow" && o.run.initial != "jammed") throw std::invalid_argument("--initial " + o.run.initial + ": a sweep starts from flow or jammed");
   RunOptions base = o.run;  // each point's start is chosen there: a jammed base is always valid
   if (base.bc != "rate") base.initial = "jammed";
   const sweep::Settings settings{base.build(), {sweep::parse_axis(o.x), o.y.empty() ? std::nullopt : std::optional(sweep::parse_axis(o.y)), o.seeds},
@@ -31,8 +32,7 @@ int run(SweepOptions& o) {
   o.output.directory = o.common.output_dir;
   StopSignals signals;
   std::optional<io::ProgressBar> bar;
-  const auto mode = o.progress == "always" ? io::ProgressBar::Mode::always
-                    : o.progress == "never" ? io::ProgressBar::Mode::never : io::ProgressBar::Mode::automatic;
+  const auto mode = io::ProgressBar::parse_mode(o.progress);
   const auto observer = [&](const sweep::Row&, std::size_t written, std::size_t total) {
     if (!bar) bar.emplace(static_cast<double>(written - 1), static_cast<double>(total), stderr, mode);
     bar->update(static_cast<double>(written));
@@ -68,9 +68,8 @@ void register_sweep(CLI::App& app, Registry& registry) {
       ->check(Finite)->capture_default_str()->group("Lyapunov");
   sub->add_option("--max-steps", o.classification.lyapunov.integrator.max_steps, "Steps per QR interval; a run needing more is a failed row")
       ->capture_default_str()->group("Lyapunov");
-  sub->add_option("--progress", o.progress, "Progress bar on stderr: auto (if a terminal) | always | never")
-      ->check(CLI::IsMember({"auto", "always", "never"}))->capture_default_str()->group(group);
-  for (auto* option : sub->get_options()) option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  add_progress_option(*sub, o.progress, group);
+  take_last_values(*sub);
   registry.push_back({sub, [options] { return run(*options); }});
 }
 

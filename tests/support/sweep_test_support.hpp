@@ -7,6 +7,7 @@ namespace rheochaos::testing {
 
 inline sweep::Settings tiny_sweep(int seeds = 1) {
   sweep::Settings s;
+  s.base.grid.scheme = pde::Scheme::fd2;
   s.base.grid.points = 11;
   s.base.grid.length = 3.0;
   s.grid.x = sweep::parse_axis("phi:0.79:0.8:2");
@@ -20,7 +21,7 @@ inline sweep::Settings tiny_sweep(int seeds = 1) {
 
 // The command-line flags of the same sweep.
 inline const char* tiny_sweep_flags() {
-  return "--x phi:0.79:0.8:2 --y sigma:0.05:0.12:2:log --points 11 --length 3 --transient 5 --t-min 10 --t-max 20";
+  return "--x phi:0.79:0.8:2 --y sigma:0.05:0.12:2:log --scheme fd2 --points 11 --length 3 --transient 5 --t-min 10 --t-max 20";
 }
 
 }  // namespace rheochaos::testing

@@ -153,8 +153,10 @@ Summary run_sweep_mpi(const Settings& settings, const Output& output, const RowO
     check_everywhere(settings, output, mpi.size());
   } catch (const std::invalid_argument&) {
     if (mpi.rank() == 0) throw;
-    Summary quiet;  // rank 0 says what is wrong
-    quiet.worker_exit_code = 2;
+    // Rank 0 says what is wrong, and its exit code is mpirun's. The others end quietly with 0:
+    // a non-zero exit here would make mpirun print its banner into the middle of rank 0's line.
+    Summary quiet;
+    quiet.worker_exit_code = 0;
     return quiet;
   }
   // Phase 2: rank 0 opens (or resumes) the file and tells the others whether to go on.
@@ -172,8 +174,8 @@ Summary run_sweep_mpi(const Settings& settings, const Output& output, const RowO
   const std::string go = mpi.broadcast(refused ? "refused" : "go");
   if (go != "go") {
     if (refused) std::rethrow_exception(refused);
-    Summary quiet;
-    quiet.worker_exit_code = 2;
+    Summary quiet;  // as above
+    quiet.worker_exit_code = 0;
     return quiet;
   }
   if (mpi.rank() != 0) return work(mpi, settings, stop);

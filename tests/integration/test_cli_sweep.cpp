@@ -142,7 +142,9 @@ const std::string mpi_env = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:strict
 #else
 const std::string mpi_env;
 #endif
-const std::string mpirun = mpi_env + "mpirun --allow-run-as-root --oversubscribe ";
+// odls_base_sigkill_timeout 0: after a rank exits non-zero mpirun otherwise waits ≈ 2 s before
+// it kills the rest (measured with a 10-line MPI program: 2.8 s against 0.7 s).
+const std::string mpirun = mpi_env + "mpirun --allow-run-as-root --oversubscribe --mca odls_base_sigkill_timeout 0 ";
 
 TEST(CliSweep, MpirunWithTwoRanksWritesTheSerialFile) {
   if (const auto why = mpi_missing(); !why.empty()) GTEST_SKIP() << why;

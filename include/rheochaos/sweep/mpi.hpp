@@ -17,9 +17,11 @@ namespace rheochaos::sweep {
 // environment), so that run_sweep_mpi is the driver to use.
 [[nodiscard]] bool launched_by_mpi();
 
-// Initialises and finalises MPI. std::invalid_argument (on every rank, before any task) for bad
-// settings or more ranks than tasks; std::runtime_error without MPI in this build. `observer`
-// is called on rank 0. On ranks other than 0 the summary is a worker's (Summary::is_worker).
+// Initialises and finalises MPI. Bad settings, more ranks than tasks, or a file that cannot be
+// started (refused resume, …) are found before any task: rank 0 throws std::invalid_argument,
+// the other ranks return a worker's summary with exit code 0 (rank 0 reports; its exit code is
+// the job's). std::runtime_error without MPI in this build. `observer` is called on rank 0. On
+// ranks other than 0 the summary is a worker's (Summary::is_worker).
 // job-array output (task_count > 1) is refused: MPI and job arrays are two ways of doing the same.
 Summary run_sweep_mpi(const Settings& settings, const Output& output, const RowObserver& observer = {},
                       const std::atomic<bool>* stop = nullptr);

@@ -54,6 +54,17 @@ def axes_of(meta):
     return axes
 
 
+def edges(values, log):
+    """Cell edges around sorted grid values (midpoints; in log space for a log axis)."""
+    v = np.log(values) if log else np.asarray(values, dtype=float)
+    if len(v) == 1:
+        half = 0.5 if not log else np.log(1.5)
+        return np.exp([v[0] - half, v[0] + half]) if log else np.array([v[0] - half, v[0] + half])
+    mid = 0.5 * (v[1:] + v[:-1])
+    e = np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
+    return np.exp(e) if log else e
+
+
 def constant(rows, column):
     values = {row[column] for row in rows}
     return float(values.pop()) if len(values) == 1 else None
@@ -110,29 +121,33 @@ def main():
     meta, rows = read_sweep(Path(args.directory) / "sweep.csv")
     axes = axes_of(meta)
     xname, xspacing = axes[0]
-    yname, yspacing = axes[1] if len(axes) > 1 else ("seed", "lin")
+    yname, yspacing = axes[1] if len(axes) > 1 else ("seed", "lin")  # one axis: a row per seed
+    one_axis = len(axes) == 1  # then the rows of the map are the seeds
     nx = 1 + max(int(r["ix"]) for r in rows)
-    ny = 1 + max(int(r["iy"]) for r in rows)
+    ny = 1 + max(int(r["seed"] if one_axis else r["iy"]) for r in rows)
     code = np.full((ny, nx), np.nan)
     mixed = np.zeros((ny, nx), dtype=bool)
-    xs, ys = np.full(nx, np.nan), np.full(ny, np.nan)
+    xs, ys = np.full(nx, np.nan), np.arange(ny, dtype=float)
     for r in rows:
-        ix, iy = int(r["ix"]), int(r["iy"])
+        ix, iy = int(r["ix"]), int(r["seed"] if one_axis else r["iy"])
         xs[ix] = float(r[xname])
-        ys[iy] = float(r[yname]) if yname != "seed" else 0.0
+        if not one_axis:
+            ys[iy] = float(r[yname])
         k = CLASSES.index(r["class"]) if r["class"] in CLASSES else len(CLASSES) - 1
-        if r["seed"] == "0":
+        if one_axis or r["seed"] == "0":
             code[iy, ix] = k
-        elif not np.isnan(code[iy, ix]) and code[iy, ix] != k:
-            mixed[iy, ix] = True
-    # Seeds after 0 may come first in a file that is not yet complete: a second pass.
+    # A point whose initial conditions reached different classes: coexisting attractors.
     for r in rows:
         ix, iy = int(r["ix"]), int(r["iy"])
-        if r["class"] in CLASSES and not np.isnan(code[iy, ix]) and CLASSES.index(r["class"]) != code[iy, ix]:
+        if not one_axis and r["class"] in CLASSES and not np.isnan(code[iy, ix]) and CLASSES.index(r["class"]) != code[iy, ix]:
             mixed[iy, ix] = True
+    # Points not computed yet have no value on their axis: fill from the others for the edges.
+    xs = np.where(np.isnan(xs), np.interp(np.arange(nx), np.flatnonzero(~np.isnan(xs)), xs[~np.isnan(xs)]), xs)
+    ys = np.where(np.isnan(ys), np.interp(np.arange(ny), np.flatnonzero(~np.isnan(ys)), ys[~np.isnan(ys)]), ys)
 
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    ax.pcolormesh(xs, ys, code, cmap=ListedColormap(COLOURS), vmin=-0.5, vmax=len(CLASSES) - 0.5, shading="nearest")
+    ax.pcolormesh(edges(xs, xspacing == "log"), edges(ys, yspacing == "log" and not one_axis), code,
+                  cmap=ListedColormap(COLOURS), vmin=-0.5, vmax=len(CLASSES) - 0.5, shading="flat")
     my, mx = np.nonzero(mixed)
     if len(mx):
         ax.plot(xs[mx], ys[my], "kx", markersize=5, label="seeds disagree")

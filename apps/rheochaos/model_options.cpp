@@ -6,6 +6,15 @@
 #include "rheochaos/io/numeric_table.hpp"
 
 namespace rheochaos::cli {
+namespace {
+
+std::vector<std::string> relaxation_names() {
+  std::vector<std::string> names;
+  for (auto r : model::all_relaxation_rates) names.emplace_back(model::to_string(r));
+  return names;
+}
+
+}  // namespace
 
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gamma) {
   const std::string group = "Model";
@@ -32,8 +41,9 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gamma) {
   app.add_option("--negative-stress", o.spec.negative_stress, "Continuation to sigma < 0: odd | reject")
       ->check(CLI::IsMember({"odd", "reject"}))->capture_default_str()->group(group);
   app.add_option("--relaxation", o.spec.relaxation,
-                 "Relaxation rate of w: literal (gdot/Gamma) | absolute (|gdot|/Gamma) | positive (max(gdot,0)/Gamma)")
-      ->check(CLI::IsMember({"literal", "absolute", "positive"}))->capture_default_str()->group(group);
+                 "Relaxation rate of w: literal (gdot/Gamma) | absolute (|gdot|/Gamma) | positive (max(gdot,0)/Gamma) | "
+                 "braked (literal, but |gdot|/Gamma where gdot < 0 and w > b sigma: backward flow is always braked)")
+      ->check(CLI::IsMember(relaxation_names()))->capture_default_str()->group(group);
 }
 
 model::ModelParameters ModelOptions::build() const {

@@ -23,8 +23,8 @@ LocalSensitivities LocalDynamics::parameter_derivatives(double s, double w) cons
   const double s_abs3 = s * abs_s * abs_s * abs_s;
   const double sigma = odd_square(s);
   const double gdot = strain_rate(s, w);
-  const double R = relaxation(gdot), dR = relaxation_slope(gdot);
   const double excess = w - fc_.b * sigma;
+  const double R = relaxation(gdot, excess), dR = relaxation_slope(gdot, excess);
   LocalSensitivities d;
   d.gdot = {s, 0.0, s_abs3, 0.0};
   d.mass = {1.0, 0.0, 4.0 * abs_s * abs_s * abs_s, 0.0};

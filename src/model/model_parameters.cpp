@@ -39,6 +39,7 @@ const char* to_string(RelaxationRate r) {
     case RelaxationRate::literal: return "literal";
     case RelaxationRate::absolute: return "absolute";
     case RelaxationRate::positive: return "positive";
+    case RelaxationRate::braked: return "braked";
   }
   return "?";
 }

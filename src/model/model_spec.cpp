@@ -16,7 +16,7 @@ NegativeStress parse_negative_stress(std::string_view name) {
 }
 
 RelaxationRate parse_relaxation_rate(std::string_view name) {
-  for (auto r : {RelaxationRate::literal, RelaxationRate::absolute, RelaxationRate::positive}) {
+  for (auto r : all_relaxation_rates) {
     if (name == to_string(r)) return r;
   }
   throw std::invalid_argument("relaxation '" + std::string(name) + "' is not literal | absolute | positive");

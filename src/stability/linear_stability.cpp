@@ -30,10 +30,14 @@ StateLinearisation linearise_state(const model::LocalDynamics& dynamics, Station
     throw std::invalid_argument("no stationary flow at sigma = " + format_value(sigma) +
                                 ": the flow curve gives gdot = " + format_value(l.gdot) + " <= 0");
   }
-  if (state == StationaryState::jammed && dynamics.relaxation_rate() != model::RelaxationRate::literal) {
-    throw std::invalid_argument(std::string("the jammed state (gdot = 0) is a kink of the relaxation rate '") +
-                                model::to_string(dynamics.relaxation_rate()) +
-                                "': its linear stability is defined for the literal rate only");
+  // braked is literal near a jammed state with w < bσ (γ̇(σ) < 0); elsewhere γ̇ = 0 is a kink.
+  const auto rate = dynamics.relaxation_rate();
+  const bool smooth = rate == model::RelaxationRate::literal ||
+                      (rate == model::RelaxationRate::braked && w < dynamics.flowing_microstructure(sigma));
+  if (state == StationaryState::jammed && !smooth) {
+    throw std::invalid_argument(std::string("the jammed state (gdot = 0) at sigma = ") + format_value(sigma) +
+                                " is a kink of the relaxation rate '" + model::to_string(rate) +
+                                "': its linear stability is defined for the literal rate (and braked where gdot(sigma) < 0)");
   }
   const double ds_dsigma = model::ds_dsigma(s);
   return {sigma, w, l.gdot, l.mass * ds_dsigma, l.wdot_s * ds_dsigma, l.wdot_w};

@@ -16,7 +16,7 @@ using namespace rheochaos::model;
 namespace {
 
 constexpr RelaxationRate all_rates[] = {RelaxationRate::literal, RelaxationRate::absolute,
-                                        RelaxationRate::positive};
+                                        RelaxationRate::positive, RelaxationRate::braked};
 
 double central_difference(const std::function<double(double)>& f, double x, double h = 1e-6) {
   return (f(x + h) - f(x - h)) / (2 * h);
@@ -48,16 +48,19 @@ TEST(LocalDynamics, EvaluatesTheModelEquations) {
       const double gdot = 0.467 * s + 1.3 * s * std::pow(std::fabs(s), 3) - w;
       EXPECT_NEAR(d.strain_rate(s, w), gdot, 1e-14);
       EXPECT_NEAR(d.mass(s), 0.467 + 4 * 1.3 * std::pow(std::fabs(s), 3), 1e-14);
+      const double excess = w - 0.8 * sigma;
       const double rho = r == RelaxationRate::literal    ? gdot
                          : r == RelaxationRate::absolute ? std::fabs(gdot)
-                                                         : std::max(gdot, 0.0);
-      EXPECT_NEAR(d.relaxation(gdot), rho / 2e-3, 1e-10);
+                         : r == RelaxationRate::positive ? std::max(gdot, 0.0)
+                         : (gdot < 0 && excess > 0)      ? std::fabs(gdot)
+                                                         : gdot;
+      EXPECT_NEAR(d.relaxation(gdot, excess), rho / 2e-3, 1e-10);
       EXPECT_NEAR(d.microstructure_rate(s, w), -rho / 2e-3 * (w - 0.8 * sigma), 1e-10);
       const LocalLinearisation l = d.linearise(s, w);
       EXPECT_DOUBLE_EQ(l.sigma, sigma);
       EXPECT_DOUBLE_EQ(l.gdot, d.strain_rate(s, w));
       EXPECT_DOUBLE_EQ(l.wdot, d.microstructure_rate(s, w));
-      EXPECT_DOUBLE_EQ(l.rate, d.relaxation(l.gdot));
+      EXPECT_DOUBLE_EQ(l.rate, d.relaxation(l.gdot, w - 0.8 * sigma));
     }
   }
 }
@@ -71,7 +74,8 @@ TEST(LocalDynamics, StateDerivativesAreDifferenceQuotients) {
       expect_derivative(l.mass, [&](double x) { return d.strain_rate(x, w); }, s, "dgdot/ds " + at);
       expect_derivative(-1.0, [&](double x) { return d.strain_rate(s, x); }, w, "dgdot/dw " + at);
       expect_derivative(l.mass_slope, [&](double x) { return d.mass(x); }, s, "dm/ds " + at);
-      expect_derivative(l.rate_slope, [&](double x) { return d.relaxation(x); }, l.gdot, "dR/dgdot " + at);
+      const double excess = w - 0.8 * s * std::fabs(s);
+      expect_derivative(l.rate_slope, [&](double x) { return d.relaxation(x, excess); }, l.gdot, "dR/dgdot " + at);
       // σ = s|s| has a jump in its second derivative at s = 0, which makes the central
       // difference first-order accurate there: a smaller step.
       expect_derivative(l.wdot_s, [&](double x) { return d.microstructure_rate(x, w); }, s, "dwdot/ds " + at,
@@ -86,14 +90,19 @@ TEST(LocalDynamics, SlopeAtTheKinkIsTheCentralDifferenceQuotient) {
   // positive 1/(2Γ) — what a central difference gives for every step.
   for (auto r : all_rates) {
     const LocalDynamics d = dynamics(r);
-    for (double h : {1e-3, 1e-7}) {
-      EXPECT_NEAR(d.relaxation_slope(0.0), central_difference([&](double x) { return d.relaxation(x); }, 0.0, h),
-                  1e-9 / 2e-3)
-          << to_string(r);
+    for (double excess : {-0.1, 0.1}) {
+      for (double h : {1e-3, 1e-7}) {
+        EXPECT_NEAR(d.relaxation_slope(0.0, excess),
+                    central_difference([&](double x) { return d.relaxation(x, excess); }, 0.0, h), 1e-9 / 2e-3)
+            << to_string(r) << " excess " << excess;
+      }
     }
   }
-  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::positive).relaxation_slope(0.0), 0.5 / 2e-3);
-  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::absolute).relaxation_slope(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::positive).relaxation_slope(0.0, 0.1), 0.5 / 2e-3);
+  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::absolute).relaxation_slope(0.0, 0.1), 0.0);
+  // braked: the literal slope where w < bσ (the stable jammed states), absolute's where w > bσ.
+  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::braked).relaxation_slope(0.0, -0.1), 1.0 / 2e-3);
+  EXPECT_DOUBLE_EQ(dynamics(RelaxationRate::braked).relaxation_slope(0.0, 0.1), 0.0);
 }
 
 TEST(LocalDynamics, ParameterDerivativesAreDifferenceQuotients) {
@@ -160,6 +169,37 @@ TEST(LocalDynamics, PositiveRateFreezesTheMicrostructureWithoutForwardShear) {
   EXPECT_EQ(p.wdot_s, l.wdot_s);
   EXPECT_EQ(p.wdot_w, l.wdot_w);
   EXPECT_EQ(q.wdot_s, l.wdot_s);
+}
+
+TEST(LocalDynamics, BrakedRateAlwaysLowersTheMicrostructureWhereTheFlowIsBackward) {
+  const LocalDynamics braked = dynamics(RelaxationRate::braked);
+  const LocalDynamics absolute = dynamics(RelaxationRate::absolute);
+  const LocalDynamics literal = dynamics(RelaxationRate::literal);
+  // γ̇ < 0 with w above bσ (where literal anti-relaxes) and below it (where absolute would raise w
+  // and so drive the backward flow harder): braked lowers w in both, raising γ̇ = γ̇₀ − w.
+  for (const double s : {0.2, 0.5, -0.3}) {
+    for (const double w : {-0.5, 0.0, 0.4, 0.9}) {
+      const double gdot = braked.strain_rate(s, w);
+      if (gdot >= 0) continue;
+      EXPECT_LT(braked.microstructure_rate(s, w), 0.0) << "s=" << s << " w=" << w;
+      const double excess = w - 0.8 * s * std::fabs(s);
+      EXPECT_DOUBLE_EQ(braked.microstructure_rate(s, w), (excess > 0 ? absolute : literal).microstructure_rate(s, w));
+    }
+  }
+  // γ̇ > 0: braked is the literal (and absolute, positive) rate, values and derivatives.
+  const LocalLinearisation b = braked.linearise(0.5, 0.05), l = literal.linearise(0.5, 0.05);
+  ASSERT_GT(b.gdot, 0.0);
+  EXPECT_EQ(b.wdot, l.wdot);
+  EXPECT_EQ(b.wdot_s, l.wdot_s);
+  EXPECT_EQ(b.wdot_w, l.wdot_w);
+  // A jammed state w = γ̇₀(σ) < bσ (where γ̇(σ) < 0): braked's linearisation is literal's.
+  const LocalDynamics braked_jam = dynamics(RelaxationRate::braked, 0.1), literal_jam = dynamics(RelaxationRate::literal, 0.1);
+  const double sigma = 0.3, s = odd_sqrt(sigma);
+  ASSERT_LT(braked_jam.flow_curve().strain_rate(sigma), 0.0);
+  const LocalLinearisation bj = braked_jam.linearise(s, braked_jam.jammed_microstructure(sigma)),
+                           lj = literal_jam.linearise(s, literal_jam.jammed_microstructure(sigma));
+  EXPECT_EQ(bj.wdot_s, lj.wdot_s);
+  EXPECT_EQ(bj.wdot_w, lj.wdot_w);
 }
 
 TEST(LocalDynamics, ChainRuleToStressGivesTheFlowCurveSlope) {

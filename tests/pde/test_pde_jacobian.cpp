@@ -125,7 +125,8 @@ std::vector<Case> all_cases() {
   for (auto scheme : {pde::Scheme::fd2, pde::Scheme::fd4, pde::Scheme::spectral})
     for (auto bc : {model::BoundaryCondition::stress_both_walls, model::BoundaryCondition::stress_top,
                     model::BoundaryCondition::massive_plate, model::BoundaryCondition::periodic_rate})
-      for (auto r : {model::RelaxationRate::literal, model::RelaxationRate::absolute, model::RelaxationRate::positive})
+      for (auto r : {model::RelaxationRate::literal, model::RelaxationRate::absolute, model::RelaxationRate::positive,
+                     model::RelaxationRate::braked})
         cases.push_back({scheme, bc, r});
   return cases;
 }

@@ -75,3 +75,24 @@ TEST(JammedStart, LiteralRateRelaxesBackToRest) {
   EXPECT_LE(watch.largest, watch.initial);
   EXPECT_LT(watch.last, 1e-6 * watch.initial);
 }
+
+TEST(JammedStart, BrakedRateRelaxesBackToRestAtPathTwo) {
+  // Path 2 (φ = 0.8035) at σ₀ = 0.3, inside the jammed region: `positive` locks in the backward
+  // strain rate a transient left (w frozen where γ̇ < 0), `braked` brakes it back to rest.
+  for (const auto r : {model::RelaxationRate::braked, model::RelaxationRate::positive}) {
+    auto run = jammed_start(r);
+    run.problem.phi = 0.8035;
+    run.grid.points = 64;
+    run.output.t_end = 400.0;
+    StrainRateWatch watch;
+    const auto summary = pde::integrate(run, {&watch});
+    EXPECT_EQ(summary.t_reached, 400.0);
+    EXPECT_GT(watch.initial, 5e-4) << model::to_string(r);
+    if (r == model::RelaxationRate::braked) {
+      EXPECT_LE(watch.largest, 10 * watch.initial);
+      EXPECT_LT(watch.last, 1e-3 * watch.initial);
+    } else {
+      EXPECT_LT(watch.last_mean, -0.5 * watch.initial);  // the locked-in backward rate
+    }
+  }
+}

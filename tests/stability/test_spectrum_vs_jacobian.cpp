@@ -95,11 +95,12 @@ std::vector<Case> all_cases() {
   for (auto scheme : {pde::Scheme::fd2, pde::Scheme::fd4, pde::Scheme::spectral}) {
     for (auto bc : {BoundaryCondition::stress_both_walls, BoundaryCondition::stress_top,
                     BoundaryCondition::massive_plate, BoundaryCondition::periodic_rate}) {
-      for (auto r : {RelaxationRate::literal, RelaxationRate::absolute, RelaxationRate::positive}) {
+      for (auto r : {RelaxationRate::literal, RelaxationRate::absolute, RelaxationRate::positive, RelaxationRate::braked}) {
         cases.push_back({scheme, bc, r, StationaryState::flow, 0.7975, 0.17});  // unstable flow
       }
       cases.push_back({scheme, bc, RelaxationRate::absolute, StationaryState::flow, 0.7975, 0.03});  // stable
       cases.push_back({scheme, bc, RelaxationRate::literal, StationaryState::jammed, 0.8035, 0.3});  // g < 0
+      cases.push_back({scheme, bc, RelaxationRate::braked, StationaryState::jammed, 0.8035, 0.3});  // g < 0: literal there
       cases.push_back({scheme, bc, RelaxationRate::literal, StationaryState::jammed, 0.7975, 0.17});  // g > 0
     }
   }
@@ -164,10 +165,16 @@ TEST(SpectrumVersusJacobian, JammedStateOfAKinkedRateIsRefused) {
   // |γ̇| and max(γ̇, 0) are not differentiable at γ̇ = 0: no linear stability there.
   const model::ModelParameters params;
   const Eigen::MatrixXd D = -Eigen::MatrixXd::Identity(3, 3);
-  for (auto r : {RelaxationRate::absolute, RelaxationRate::positive}) {
+  {  // braked has its kink at the jammed states where g > 0 (w = γ̇₀ > bσ)
+    const model::LocalDynamics braked(params.flow_curve(0.7975), params.Gamma, RelaxationRate::braked);
+    EXPECT_THROW((void)stability::jammed_growth_rates(braked, 0.17, 1.0), std::invalid_argument);
+  }
+  for (auto r : {RelaxationRate::absolute, RelaxationRate::positive, RelaxationRate::braked}) {
     const model::LocalDynamics dynamics(params.flow_curve(0.8035), params.Gamma, r);
-    EXPECT_THROW((void)stability::discrete_spectrum(StationaryState::jammed, dynamics, 0.3, D), std::invalid_argument);
-    EXPECT_THROW((void)stability::jammed_growth_rates(dynamics, 0.3, 1.0), std::invalid_argument);
+    if (r != RelaxationRate::braked) {
+      EXPECT_THROW((void)stability::discrete_spectrum(StationaryState::jammed, dynamics, 0.3, D), std::invalid_argument);
+      EXPECT_THROW((void)stability::jammed_growth_rates(dynamics, 0.3, 1.0), std::invalid_argument);
+    }
     // Flow (γ̇ > 0) is the same for every rate.
     const model::LocalDynamics literal(params.flow_curve(0.7975), params.Gamma, RelaxationRate::literal);
     const model::LocalDynamics other(params.flow_curve(0.7975), params.Gamma, r);

@@ -11,9 +11,15 @@
 //   literal   R = γ̇/Γ          (the paper; anti-relaxes where γ̇ < 0)
 //   absolute  R = |γ̇|/Γ
 //   positive  R = max(γ̇, 0)/Γ  (no rearrangement without forward shear)
+//   braked    R = γ̇/Γ, except R = |γ̇|/Γ where γ̇ < 0 and w > bσ: the literal rate wherever it
+//             relaxes, and where γ̇ < 0 always ẇ = −(|γ̇|/Γ)|w − bσ| ≤ 0, which raises γ̇ = γ̇₀ − w
+//             back towards 0 — friction stops flow but never drives it backward. It equals
+//             literal at the stable jammed states (w = γ̇₀(σ) < bσ) and on every flowing state.
 // At γ̇ = 0, where |γ̇| and max(γ̇, 0) have a kink, dR/dγ̇ is the mean of the one-sided slopes —
-// what a central difference quotient gives: absolute 0, positive 1/(2Γ). (Newton iterations use
-// it; the linear stability of the jammed state γ̇ = 0 is defined for `literal` only.)
+// what a central difference quotient gives: absolute 0, positive 1/(2Γ), braked 1/Γ where
+// w < bσ and 0 where w > bσ; at w = bσ with γ̇ < 0, braked's R is the mean 0 of its two sides.
+// (Newton iterations use it; the linear stability of the jammed state γ̇ = 0 is that of
+// `literal`, which braked shares at the stable jammed states.)
 //
 // Stationary homogeneous states: flow w = bσ (γ̇ = γ̇(σ), the flow curve) and, at every σ, the
 // jammed state γ̇ = 0, w = γ̇₀(σ).
@@ -72,13 +78,15 @@ class LocalDynamics {
   [[nodiscard]] double mass(double s) const { return fc_.frictionless_slope_s(s); }
   [[nodiscard]] double mass_slope(double s) const { return 12.0 * fc_.c * s * std::fabs(s); }
 
-  // R(γ̇) and dR/dγ̇ (see above for γ̇ = 0).
-  [[nodiscard]] double relaxation(double gdot) const;
-  [[nodiscard]] double relaxation_slope(double gdot) const;
+  // R(γ̇) and dR/dγ̇ at the excess w − bσ (see above for γ̇ = 0; only braked depends on the
+  // excess, and only on its sign).
+  [[nodiscard]] double relaxation(double gdot, double excess) const;
+  [[nodiscard]] double relaxation_slope(double gdot, double excess) const;
 
   // ẇ = −R(γ̇(s, w))(w − bσ).
   [[nodiscard]] double microstructure_rate(double s, double w) const {
-    return -relaxation(strain_rate(s, w)) * (w - fc_.b * odd_square(s));
+    const double excess = w - fc_.b * odd_square(s);
+    return -relaxation(strain_rate(s, w), excess) * excess;
   }
 
   [[nodiscard]] LocalLinearisation linearise(double s, double w) const;
@@ -102,20 +110,27 @@ class LocalDynamics {
 
 // ---- inline: the hot path of every right-hand side ----
 
-inline double LocalDynamics::relaxation(double gdot) const {
+inline double LocalDynamics::relaxation(double gdot, double excess) const {
   switch (relaxation_) {
     case RelaxationRate::literal: return gdot / Gamma_;
     case RelaxationRate::absolute: return std::fabs(gdot) / Gamma_;
     case RelaxationRate::positive: return (gdot > 0 ? gdot : 0.0) / Gamma_;
+    case RelaxationRate::braked:
+      if (gdot >= 0 || excess < 0) return gdot / Gamma_;
+      return excess > 0 ? -gdot / Gamma_ : 0.0;
   }
   return 0.0;
 }
 
-inline double LocalDynamics::relaxation_slope(double gdot) const {
+inline double LocalDynamics::relaxation_slope(double gdot, double excess) const {
   switch (relaxation_) {
     case RelaxationRate::literal: return 1.0 / Gamma_;
     case RelaxationRate::absolute: return (gdot > 0 ? 1.0 : (gdot < 0 ? -1.0 : 0.0)) / Gamma_;
     case RelaxationRate::positive: return (gdot > 0 ? 1.0 : (gdot < 0 ? 0.0 : 0.5)) / Gamma_;
+    case RelaxationRate::braked:
+      if (excess < 0) return 1.0 / Gamma_;
+      if (excess == 0) return (gdot > 0 ? 1.0 : (gdot < 0 ? 0.0 : 0.5)) / Gamma_;
+      return (gdot > 0 ? 1.0 : (gdot < 0 ? -1.0 : 0.0)) / Gamma_;
   }
   return 0.0;
 }
@@ -126,9 +141,9 @@ inline LocalLinearisation LocalDynamics::linearise(double s, double w) const {
   l.gdot = strain_rate(s, w);
   l.mass = mass(s);
   l.mass_slope = mass_slope(s);
-  l.rate = relaxation(l.gdot);
-  l.rate_slope = relaxation_slope(l.gdot);
   const double excess = w - fc_.b * l.sigma;
+  l.rate = relaxation(l.gdot, excess);
+  l.rate_slope = relaxation_slope(l.gdot, excess);
   const double dsigma_ds = 2.0 * std::fabs(s);
   l.wdot = -l.rate * excess;
   // ẇ depends on s through γ̇ (∂γ̇/∂s = m) and through bσ; on w through γ̇ (∂γ̇/∂w = −1) and w.

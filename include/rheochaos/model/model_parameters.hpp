@@ -14,9 +14,14 @@ namespace rheochaos::model {
 enum class RelaxationRate {
   literal,   // γ̇/Γ as in the paper: anti-relaxes where γ̇ < 0 (runs away in strong excursions);
              // the form the linear stability of the jammed state linearises
-  absolute,  // |γ̇|/Γ: rearrangements happen whatever the sign of the shear (default)
+  absolute,  // |γ̇|/Γ: rearrangements happen whatever the sign of the shear (the default before 0.2)
   positive,  // max(γ̇, 0)/Γ: no rearrangement without forward shear, so jammed states attract
+  braked,    // literal where it relaxes, absolute where literal would anti-relax: where γ̇ < 0, w
+             // always decreases (ẇ = −(|γ̇|/Γ)|w − bσ|), so friction can stop flow but never
+             // drives it backward; backward strain left by a transient is braked back to rest
 };
+inline constexpr RelaxationRate all_relaxation_rates[] = {RelaxationRate::literal, RelaxationRate::absolute,
+                                                          RelaxationRate::positive, RelaxationRate::braked};
 
 struct ModelParameters {
   std::shared_ptr<const PackingLaw> packing_law =
@@ -25,7 +30,7 @@ struct ModelParameters {
   double c = 1.0;
   double Gamma = 1e-3;  // τ = Γ/γ̇: relaxation strain of the microstructure
   NegativeStress negative_stress = NegativeStress::odd_extension;
-  RelaxationRate relaxation_rate = RelaxationRate::absolute;
+  RelaxationRate relaxation_rate = RelaxationRate::braked;
 
   // The flow curve at packing fraction φ (throws if φ is outside the law's range).
   [[nodiscard]] FlowCurve flow_curve(double phi) const;

@@ -25,7 +25,7 @@ struct ModelSpec {
   double beta = 0.0;          // power: exponent; 0 means derived from φ_σ
   std::vector<double> table_phi, table_a;  // table: the (φ, a) rows
   std::string negative_stress = "odd";     // odd | reject
-  std::string relaxation = "absolute";     // literal | absolute | positive
+  std::string relaxation = "braked";       // literal | absolute | positive | braked
 
   // Validated parameters; throws std::invalid_argument naming the offending value or field.
   [[nodiscard]] ModelParameters build() const;

@@ -11,7 +11,8 @@
 // Flow is unstable for k² < k_c² = f_σ + m f_w = g|g'|/Γ where g' < 0; the jammed state is stable
 // iff g < 0. Flow has γ̇ > 0, where every relaxation rate is R = γ̇/Γ: its stability is the same
 // for all. The jammed state γ̇ = 0 is a kink of |γ̇| and max(γ̇, 0): it is linearised for the
-// literal rate only, as in the paper.
+// literal rate, as in the paper, and for braked where g < 0 (w = γ̇₀ < bσ, where braked is
+// literal on both sides of γ̇ = 0).
 #include <complex>
 #include <optional>
 
@@ -34,7 +35,7 @@ struct StateLinearisation {
 };
 
 // Throws std::invalid_argument for σ ≤ 0, flow where γ̇(σ) ≤ 0, or the jammed state of a
-// relaxation rate other than literal (not differentiable there).
+// relaxation rate other than literal (not differentiable there; braked only where g ≥ 0).
 [[nodiscard]] StateLinearisation linearise_state(const model::LocalDynamics& dynamics,
                                                  StationaryState state, double sigma);
 

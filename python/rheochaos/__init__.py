@@ -26,7 +26,7 @@ Model keyword arguments, accepted by every function that uses the model (default
                                     power law a = a_c ((phi_eta - phi)/(phi_eta - phi_c))^beta
     law_table                       table law: path of a file of (phi, a) rows
     negative_stress ['odd'] | 'reject'
-    relaxation ['absolute'] | 'literal' | 'positive' | 'braked'
+    relaxation ['braked'] | 'absolute' | 'literal' | 'positive'
 Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations

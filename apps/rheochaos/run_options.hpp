@@ -14,10 +14,13 @@ namespace rheochaos::cli {
 
 struct RunOptions {
   ModelOptions model;
-  pde::Run run;  // numbers go straight in
-  std::string scheme = "fd2", bc = "walls", integrator = "cvode", linear_solver = "auto";
+  pde::Run run;  // numbers go straight in; the names' defaults are the library's
+  std::string scheme{pde::to_string(run.grid.scheme)};
+  std::string bc{model::to_string(run.problem.bc)};
+  std::string integrator{pde::to_string(run.solver.integrator)};
+  std::string linear_solver{pde::to_string(run.solver.linear_solver)};
   std::string initial = "flow";  // flow | jammed | FILE (a profile: fields.h5 or a table)
-  std::string perturbation = "random";
+  std::string perturbation{pde::to_string(run.problem.initial.perturbation.kind)};
 
   // Validated run (a profile FILE is read here); throws std::invalid_argument naming the flag.
   [[nodiscard]] pde::Run build() const;

@@ -207,11 +207,9 @@ def cli_defaults(cli_run, command):
     import re
 
     text = cli_run(command, "--help").stdout
-    return {m.group(1).replace("-", "_"): m.group(2) for m in re.finditer(r"--([a-z-]+) [A-Z]+(?::\{[^}]*\})?=(\S+)", text)}
+    return {m.group(1).replace("-", "_"): m.group(2) for m in re.finditer(r"--([a-z-]+) [A-Z]+(?::(?:\{[^}]*\}|[A-Z]+))*=(\S+)", text)}
 
 
-@pytest.mark.xfail(strict=True, reason="apps/rheochaos/run_options.hpp hard-codes --scheme fd2 (and bc, integrator, "
-                   "linear solver as texts) while pde::GridSettings' default is fd4 since 2026-12-23")
 @pytest.mark.parametrize("command", ["integrate", "lyapunov", "classify", "sweep"])
 def test_cli_run_defaults_are_the_library_defaults(cli_run, command):
     spec = rheochaos.RunSpec()

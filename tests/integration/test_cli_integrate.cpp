@@ -34,7 +34,7 @@ const std::string cli = RHEOCHAOS_CLI_PATH;
 
 // A small case in the unstable window with oscillating <gdot> (period about 4), 0.1-0.3 s.
 const std::string base =
-    "integrate --relaxation absolute --phi 0.7975 --gamma 1e-3 --sigma 0.15 --length 10 --points 48 "
+    "integrate --relaxation absolute --phi 0.7975 --gamma 1e-3 --sigma 0.15 --length 10 --points 48 --scheme fd2 "
     "--t-end 30 --rtol 1e-8 --atol 1e-10";
 constexpr double rtol = 1e-8;
 

@@ -39,8 +39,10 @@ find_package(OpenMP)
 option(RHEOCHAOS_WITH_MPI "Build the sweep's MPI driver when MPI is found" ON)
 set(RHEOCHAOS_HAVE_MPI OFF)
 if(RHEOCHAOS_WITH_MPI)
-  find_package(MPI COMPONENTS C)
-  if(MPI_C_FOUND)
+  # The CXX component (the C API through the C++ compiler wrapper's flags), so that neither this
+  # build nor a find_package(rheochaos) consumer needs the C language enabled.
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
     set(RHEOCHAOS_HAVE_MPI ON)
   endif()
 endif()

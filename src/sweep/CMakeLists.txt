@@ -5,7 +5,7 @@ set(rheochaos_sweep_sources axis.cpp grid.cpp settings.cpp row.cpp scheduler.cpp
 set(rheochaos_sweep_libs Threads::Threads)
 if(RHEOCHAOS_HAVE_MPI)
   list(APPEND rheochaos_sweep_sources mpi_session.cpp mpi_driver.cpp)
-  list(APPEND rheochaos_sweep_libs MPI::MPI_C)
+  list(APPEND rheochaos_sweep_libs MPI::MPI_CXX)
 else()
   list(APPEND rheochaos_sweep_sources mpi_unavailable.cpp)
 endif()

@@ -18,6 +18,11 @@ set_target_properties(rheochaos_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/rheochaos)
 target_link_libraries(rheochaos_python PRIVATE rheochaos::rheochaos rheochaos_warnings)
+if(RHEOCHAOS_SANITIZE)
+  # Sanitizer builds do not run the Python tests (see python.pytest below), so they need not
+  # compile the extension either: the pybind11 sources are the slowest to build in CI.
+  set_target_properties(rheochaos_python PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 # The pure-Python parts, beside the extension: the package and the plotting scripts (which the
 # notebooks import as rheochaos_plot), so PYTHONPATH=build/python finds both.

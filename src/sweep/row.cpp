@@ -115,7 +115,10 @@ std::optional<Row> run_task(const Settings& settings, std::size_t index, const s
     row.omega_peak = r.omega_peak.value_or(nan);
     row.t_average = r.lyapunov.t_average;
     for (const auto& note : c.notes) row.notes += (row.notes.empty() ? "" : " | ") + note;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
+    // A stop can end the run inside the classification of a cut-short series (which throws
+    // std::invalid_argument): no row then. Anything else one point throws is that point's
+    // failure, not the sweep's (the settings were validated before the first row).
     if (stop != nullptr && stop->load()) return std::nullopt;
     row.status = "failed";
     row.kind = "failed";

@@ -50,6 +50,13 @@ RunClassification classify_run(const pde::Run& run, const RunClassificationSetti
   s.sample_interval = settings.sample_interval > 0 ? settings.sample_interval
                                                    : recommended_output_interval(system.flow_curve(), system.Gamma(), run.problem.drive.value)
                                                          .value_or(RunClassificationSettings::stable_sample_interval);
+  if (settings.sample_interval <= 0) {
+    // Near the window's edge the onset frequency → 0 and period/20 can exceed what the averaging
+    // time holds (φ = 0.8144, σ₀ = 0.00305: period 1935, 5 samples over t = 500, and the
+    // classification refused the series): at least min_samples_per_average samples then.
+    const double averaging = s.min_time > 0 ? s.min_time : s.max_time;
+    s.sample_interval = std::min(s.sample_interval, averaging / RunClassificationSettings::min_samples_per_average);
+  }
 
   RunClassification out;
   out.sample_interval = s.sample_interval;

@@ -29,6 +29,17 @@ TEST(RunClassification, BelowTheWindowFlowIsStationary) {
   EXPECT_GT(r.mean_gdot, 0.0);
 }
 
+TEST(RunClassification, NearTheWindowsEdgeTheAutomaticSamplingStillFillsTheSeries) {
+  // φ = 0.8144, σ₀ = 0.00305: the onset frequency is 0.0032 (period 1935), and period/20 gave
+  // 5 samples over the averaging time — the classification refused the run (found by a sweep).
+  pde::Run run = paper_run(0.003046989570903508, 32);
+  run.problem.phi = 0.8143870967741935;
+  analysis::RunClassification r;
+  ASSERT_NO_THROW(r = analysis::classify_run(run, {}));
+  EXPECT_GE(r.mean_gdot_series.size(), 100u);
+  EXPECT_LE(r.sample_interval, 500.0 / 100);
+}
+
 TEST(RunClassification, InsideTheWindowALimitCycleIsPeriodic) {
   const auto r = analysis::classify_run(paper_run(0.15, 21), {});
   const auto& c = r.classification;

@@ -22,6 +22,8 @@ struct RunClassificationSettings {
   // (recommended_output_interval), or stable_sample_interval where flow is linearly stable.
   double sample_interval = 0.0;
   static constexpr double stable_sample_interval = 0.05;
+  // The automatic interval is at most min_time (else max_time) / this.
+  static constexpr double min_samples_per_average = 100;
   ClassificationSettings classification;
 
   [[nodiscard]] static LyapunovSettings default_lyapunov();

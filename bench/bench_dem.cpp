@@ -1,13 +1,20 @@
 // DEM performance: particle-steps per second of Lees–Edwards shear at φ = 0.80 (k = η = 1,
-// μ = 2, dt = 0.05, skin 0.3, γ̇ = 0.01) for N = 2000 and 8000, serial and on all cores; and
-// Debian's LAMMPS (/usr/bin/lmp, gran/hooke/history, fix deform remap v) on the identical
-// system and protocol in the same run (its "Loop time"), so that the ratio is measured on one
-// machine at one moment. Peak memory of an N = 10^5 system is reported as a counter.
+// μ = 2, dt = 0.05, skin 0.3) at γ̇ = 10⁻³ and 10⁻² for N = 2000, 8000, 32000 and 10⁵, on one
+// and two threads (BM_DemShear/N/threads/rate: rate 3 is γ̇ = 10⁻³, 2 is 10⁻²); and Debian's
+// LAMMPS (/usr/bin/lmp, gran/hooke/history, fix deform remap v) on the identical system and
+// protocol in the same run (its "Loop time"), serial and on two MPI ranks
+// (BM_LammpsShear/N/ranks/rate), so that the ratio is measured on one machine at one moment.
+// Peak memory of an N = 10^5 system is reported as a counter. scripts/dem_vs_lammps.sh runs the
+// same comparison through the CLI (`dem export-lammps`, `dem shear`).
 //
 //   ./bench_dem --benchmark_counters_tabular=true
+//   ./bench_dem --benchmark_filter='/2000/' --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -38,8 +45,10 @@ const dem::Packing& packing(std::size_t n) {
   return it->second;
 }
 
-constexpr double rate = 0.01;
-constexpr std::uint64_t steps_per_iteration = 500;
+// rate code r: γ̇ = 10^-r
+double rate_of(std::int64_t code) { return std::pow(10.0, -static_cast<double>(code)); }
+// about 10^6 particle-steps per iteration (at least 50 steps)
+std::uint64_t steps_per_iteration(std::size_t n) { return std::max<std::uint64_t>(50, 1000000 / n); }
 
 double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -49,44 +58,53 @@ double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS
 void BM_DemShear(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
+  const double rate = rate_of(state.range(2));
   const auto& pk = packing(n);
   dem::SimulationSettings s;
   s.threads = threads;
+  if (state.range(3) >= 0) s.sort_every = static_cast<std::uint64_t>(state.range(3));
   dem::Simulation sim(pk.particles, pk.box, s);
   sim.set_shear_rate(rate, true);
   sim.run(200);  // leave the start-up
+  const std::uint64_t steps_per_it = steps_per_iteration(n);
+  const std::uint64_t builds0 = sim.neighbor_builds();
   double wall = 0.0, cpu = 0.0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = process_cpu_seconds();
-    sim.run(steps_per_iteration);
+    sim.run(steps_per_it);
     const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     wall += w;
     cpu += process_cpu_seconds() - c0;
     state.SetIterationTime(w);
   }
-  const double ps = static_cast<double>(state.iterations() * steps_per_iteration * n);
+  const double steps = static_cast<double>(state.iterations() * steps_per_it);
+  const double ps = steps * static_cast<double>(n);
   state.counters["particle_steps_per_s"] = ps / wall;
   state.counters["per_cpu_s"] = ps / cpu;
   state.counters["threads"] = threads > 0 ? threads : dem::default_thread_count();
-  state.counters["neighbor_builds"] = static_cast<double>(sim.neighbor_builds());
+  state.counters["steps_per_build"] = steps / static_cast<double>(std::max<std::uint64_t>(1, sim.neighbor_builds() - builds0));
 }
 
-// Debian's LAMMPS, serial, on the same packing and protocol: steps_per_iteration + 200 steps,
-// timed by LAMMPS itself ("Loop time", setup excluded). Skipped if /usr/bin/lmp is missing.
+// Debian's LAMMPS on the same packing and protocol, serial or on `ranks` MPI ranks
+// (mpirun -n ranks): 4 × steps_per_iteration steps, timed by LAMMPS itself ("Loop time", setup
+// excluded). Skipped if /usr/bin/lmp (or mpirun for ranks > 1) is missing.
 void BM_LammpsShear(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  if (!std::filesystem::exists("/usr/bin/lmp")) {
-    state.SkipWithError("/usr/bin/lmp not installed");
+  const auto ranks = static_cast<int>(state.range(1));
+  const double rate = rate_of(state.range(2));
+  if (!std::filesystem::exists("/usr/bin/lmp") || (ranks > 1 && !std::filesystem::exists("/usr/bin/mpirun"))) {
+    state.SkipWithError("/usr/bin/lmp or /usr/bin/mpirun not installed");
     return;
   }
   const auto& pk = packing(n);
-  const auto dir = std::filesystem::temp_directory_path() / ("rheochaos-bench-lmp-" + std::to_string(n));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("rheochaos-bench-lmp-" + std::to_string(n) + "-" + std::to_string(ranks) + "-" + std::to_string(state.range(2)));
   std::filesystem::create_directories(dir);
   dem::LammpsDeckSettings ls;
   ls.rate = rate;
   ls.dt = 0.05;
-  const std::uint64_t steps = 4 * steps_per_iteration;
+  const std::uint64_t steps = 4 * steps_per_iteration(n);
   ls.strain = static_cast<double>(steps) * rate * ls.dt;
   ls.thermo_every = steps;
   const auto deck = dem::export_lammps(pk.particles, pk.box, ls);
@@ -95,7 +113,9 @@ void BM_LammpsShear(benchmark::State& state) {
   double loop_seconds = 0.0, cpu_seconds = 0.0;  // LAMMPS' Loop time and Loop time × "% CPU use"
   std::uint64_t total_steps = 0;
   for (auto _ : state) {
-    const std::string cmd = "cd " + dir.string() + " && OMP_NUM_THREADS=1 /usr/bin/lmp -in in.dem -log log.lammps -screen none";
+    const std::string launcher = ranks > 1 ? "/usr/bin/mpirun -n " + std::to_string(ranks) + " --allow-run-as-root " : "";
+    const std::string cmd = "cd " + dir.string() + " && OMP_NUM_THREADS=1 " + launcher +
+                            "/usr/bin/lmp -in in.dem -log log.lammps -screen none > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) {
       state.SkipWithError("lmp failed");
       return;
@@ -119,7 +139,7 @@ void BM_LammpsShear(benchmark::State& state) {
   }
   state.counters["particle_steps_per_s"] = static_cast<double>(total_steps) * static_cast<double>(n) / loop_seconds;
   state.counters["per_cpu_s"] = static_cast<double>(total_steps) * static_cast<double>(n) / cpu_seconds;
-  state.counters["threads"] = 1;
+  state.counters["threads"] = ranks;
   std::filesystem::remove_all(dir);
 }
 
@@ -138,7 +158,7 @@ void BM_DemMemory100k(benchmark::State& state) {
   for (auto _ : state) {
     dem::SimulationSettings s;
     dem::Simulation sim(pk.particles, pk.box, s);
-    sim.set_shear_rate(rate, true);
+    sim.set_shear_rate(0.01, true);
     sim.run(20);
   }
   state.counters["peak_rss_MB"] = static_cast<double>(peak_rss_kb()) / 1024.0;
@@ -146,7 +166,14 @@ void BM_DemMemory100k(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DemShear)->Args({2000, 1})->Args({2000, 0})->Args({8000, 1})->Args({8000, 0})
+// Args: N, threads, rate code, sort_every (−1: the default)
+BENCHMARK(BM_DemShear)
+    ->ArgsProduct({{2000, 8000, 32000, 100000}, {1, 2}, {3, 2}, {-1}})
     ->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
-BENCHMARK(BM_LammpsShear)->Arg(2000)->Arg(8000)->UseManualTime()->Iterations(2)->Unit(benchmark::kMillisecond);
+// without re-sorting (the cost of lost locality; the packing starts sorted)
+BENCHMARK(BM_DemShear)->Args({32000, 1, 3, 0})->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
+// Args: N, MPI ranks, rate code
+BENCHMARK(BM_LammpsShear)
+    ->ArgsProduct({{2000, 8000, 32000, 100000}, {1, 2}, {3, 2}})
+    ->UseManualTime()->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DemMemory100k)->Iterations(1)->Unit(benchmark::kMillisecond);

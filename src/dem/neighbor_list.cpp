@@ -32,6 +32,25 @@ inline void consider(const Particles& p, const Box& box, double skin, std::size_
   }
 }
 
+// The per-particle incidence lists (offsets, incident) of the pair list in `pairs`.
+void index_incidence(std::size_t n, PairList& pairs) {
+  const std::size_t m = pairs.size();
+  pairs.offsets.assign(n + 1, 0);
+  for (std::size_t q = 0; q < m; ++q) {
+    ++pairs.offsets[pairs.first[q] + 1];
+    ++pairs.offsets[pairs.second[q] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] += pairs.offsets[i];
+  pairs.incident.resize(2 * m);
+  std::vector<std::uint32_t> fill(pairs.offsets.begin(), pairs.offsets.end() - 1);
+  // pair order is sorted, so each particle's incidence is in increasing pair index: fixed order
+  for (std::size_t q = 0; q < m; ++q) {
+    const auto qq = static_cast<std::uint32_t>(q);
+    pairs.incident[fill[pairs.first[q]]++] = qq << 1;
+    pairs.incident[fill[pairs.second[q]]++] = (qq << 1) | 1u;
+  }
+}
+
 // Replaces `pairs` by the sorted keys, carrying the history of pairs that persist (merge of two
 // sorted sequences), and builds the incidence lists.
 void install(std::vector<Key>& keys, std::size_t n, PairList& pairs) {
@@ -58,20 +77,47 @@ void install(std::vector<Key>& keys, std::size_t n, PairList& pairs) {
   pairs.fx.assign(m, 0.0);
   pairs.fy.assign(m, 0.0);
   pairs.ft.assign(m, 0.0);
-  pairs.offsets.assign(n + 1, 0);
-  for (std::size_t q = 0; q < m; ++q) {
-    ++pairs.offsets[pairs.first[q] + 1];
-    ++pairs.offsets[pairs.second[q] + 1];
+  index_incidence(n, pairs);
+}
+
+// The cell grid of the search: cells at least 2 r_max + skin wide, over [0, lx) × [ylo, yhi).
+struct Grid {
+  long nx = 0, ny = 0;
+  double cw = 0.0, ch = 0.0, ylo = 0.0, rc = 0.0;
+  bool usable = false;  // false: box too small for a 4×3 grid (or 4×1 open), or N < 64
+  [[nodiscard]] std::size_t cell(double x, double y) const {
+    auto cx = static_cast<long>(x / cw);
+    auto cy = static_cast<long>((y - ylo) / ch);
+    cx = std::clamp(cx, 0L, nx - 1);
+    cy = std::clamp(cy, 0L, ny - 1);
+    return static_cast<std::size_t>(cy * nx + cx);
   }
-  for (std::size_t i = 0; i < n; ++i) pairs.offsets[i + 1] += pairs.offsets[i];
-  pairs.incident.assign(2 * m, 0);
-  std::vector<std::uint32_t> fill(pairs.offsets.begin(), pairs.offsets.end() - 1);
-  // pair order is sorted, so each particle's incidence is in increasing pair index: fixed order
-  for (std::size_t q = 0; q < m; ++q) {
-    const auto qq = static_cast<std::uint32_t>(q);
-    pairs.incident[fill[pairs.first[q]]++] = qq << 1;
-    pairs.incident[fill[pairs.second[q]]++] = (qq << 1) | 1u;
+};
+
+Grid make_grid(const Particles& p, const Box& box, double skin) {
+  Grid g;
+  const std::size_t n = p.size();
+  double rmax = 0.0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  g.rc = 2.0 * rmax + skin;
+  double ylo = 0.0, yhi = box.ly;
+  if (!box.periodic_y) {
+    ylo = std::numeric_limits<double>::max();
+    yhi = std::numeric_limits<double>::lowest();
+    for (double y : p.y) {
+      ylo = std::min(ylo, y);
+      yhi = std::max(yhi, y);
+    }
+    yhi = std::nextafter(yhi, std::numeric_limits<double>::max());
   }
+  g.nx = static_cast<long>(std::floor(box.lx / g.rc));
+  g.ny = static_cast<long>(std::floor((yhi - ylo) / g.rc));
+  g.usable = !(g.nx < 4 || (box.periodic_y ? g.ny < 3 : g.ny < 1) || n < 64);
+  if (!g.usable) return g;
+  g.cw = box.lx / static_cast<double>(g.nx);
+  g.ch = (yhi - ylo) / static_cast<double>(g.ny);
+  g.ylo = ylo;
+  return g;
 }
 
 }  // namespace
@@ -90,29 +136,15 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   const std::size_t n = p.size();
   if (n > std::numeric_limits<std::uint32_t>::max() / 4) throw std::invalid_argument("too many particles");
   ++stats.builds;
-  double rmax = 0.0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  const double rc = 2.0 * rmax + skin;
-  double ylo = 0.0, yhi = box.ly;
-  if (!box.periodic_y) {
-    ylo = std::numeric_limits<double>::max();
-    yhi = std::numeric_limits<double>::lowest();
-    for (double y : p.y) {
-      ylo = std::min(ylo, y);
-      yhi = std::max(yhi, y);
-    }
-    yhi = std::nextafter(yhi, std::numeric_limits<double>::max());
-  }
-  const auto nx = static_cast<long>(std::floor(box.lx / rc));
-  const auto ny = static_cast<long>(std::floor((yhi - ylo) / rc));
-  if (nx < 4 || (box.periodic_y ? ny < 3 : ny < 1) || n < 64) {
+  const Grid grid = make_grid(p, box, skin);
+  if (!grid.usable) {
     stats.used_cells = false;
     build_pair_list_brute_force(p, box, skin, pairs);
     return;
   }
   stats.used_cells = true;
-  const double cw = box.lx / static_cast<double>(nx);
-  const double ch = (yhi - ylo) / static_cast<double>(ny);
+  const long nx = grid.nx, ny = grid.ny;
+  const double cw = grid.cw, ch = grid.ch, ylo = grid.ylo, rc = grid.rc;
   const auto ncell = static_cast<std::size_t>(nx * ny);
   std::vector<std::uint32_t> cell_x(n), cell_y(n), start(ncell + 1, 0), members(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -192,6 +224,57 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   keys.reserve(total);
   for (const auto& b : buffers) keys.insert(keys.end(), b.begin(), b.end());
   install(keys, n, pairs);
+}
+
+std::vector<std::uint32_t> cell_order(const Particles& p, const Box& box, double skin) {
+  const Grid grid = make_grid(p, box, skin);
+  if (!grid.usable) return {};
+  const std::size_t n = p.size();
+  const auto ncell = static_cast<std::size_t>(grid.nx * grid.ny);
+  std::vector<std::uint32_t> cell(n), start(ncell + 1, 0), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell[i] = static_cast<std::uint32_t>(grid.cell(p.x[i], p.y[i]));
+    ++start[cell[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  for (std::size_t i = 0; i < n; ++i) order[start[cell[i]]++] = static_cast<std::uint32_t>(i);
+  return order;
+}
+
+void renumber_pairs(PairList& pairs, const std::vector<std::uint32_t>& where) {
+  const std::size_t m = pairs.size();
+  std::vector<Key> keys(m);
+  std::vector<std::uint32_t> idx(m);
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::uint32_t a = where[pairs.first[q]];
+    const std::uint32_t b = where[pairs.second[q]];
+    keys[q] = a < b ? make_key(a, b) : make_key(b, a);
+    idx[q] = static_cast<std::uint32_t>(q);
+  }
+  std::sort(idx.begin(), idx.end(), [&](std::uint32_t u, std::uint32_t v) { return keys[u] < keys[v]; });
+  PairList out;
+  out.first.resize(m);
+  out.second.resize(m);
+  out.xi.resize(m);
+  out.state.resize(m);
+  out.fx.resize(m);
+  out.fy.resize(m);
+  out.ft.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t q = idx[k];
+    out.first[k] = static_cast<std::uint32_t>(keys[q] >> 32);
+    out.second[k] = static_cast<std::uint32_t>(keys[q] & 0xffffffffu);
+    // ξ, the state and the tangential force are symmetric in the two disks (v_t does not change
+    // sign when i and j swap); the force on `first` does
+    const bool swapped = where[pairs.first[q]] != out.first[k];
+    out.xi[k] = pairs.xi[q];
+    out.state[k] = pairs.state[q];
+    out.fx[k] = swapped ? -pairs.fx[q] : pairs.fx[q];
+    out.fy[k] = swapped ? -pairs.fy[q] : pairs.fy[q];
+    out.ft[k] = pairs.ft[q];
+  }
+  index_incidence(where.size(), out);
+  pairs = std::move(out);
 }
 
 }  // namespace rheochaos::dem

@@ -101,16 +101,35 @@ Simulation::Simulation(Particles particles, Box box, SimulationSettings settings
   disp_x_.assign(n, 0.0);
   disp_y_.assign(n, 0.0);
   pair_reach_ = 2.0 * rmax + 2.0 * settings_.skin;
+  if (settings_.sort_every > 0) (void)sort_particles();
   rebuild_neighbors();
   compute_forces();
 }
 
 void Simulation::rebuild_neighbors() {
   build_pair_list(p_, box_, settings_.skin, pairs_, stats_, settings_.threads);
+  index_rows();
   std::fill(disp_x_.begin(), disp_x_.end(), 0.0);
   std::fill(disp_y_.begin(), disp_y_.end(), 0.0);
   max_disp_ = 0.0;
   affine_since_build_ = 0.0;
+}
+
+std::vector<std::uint32_t> Simulation::sort_particles() {
+  std::vector<std::uint32_t> order = cell_order(p_, box_, settings_.skin);
+  if (order.empty()) return order;
+  p_.permute(order);
+  std::vector<double> scratch(order.size());
+  for (auto* v : {&disp_x_, &disp_y_}) {
+    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = (*v)[order[k]];
+    v->swap(scratch);
+  }
+  std::vector<std::uint32_t> where(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) where[order[k]] = static_cast<std::uint32_t>(k);
+  renumber_pairs(pairs_, where);
+  index_rows();
+  ++sorts_;
+  return order;
 }
 
 void Simulation::set_shear_rate(double rate, bool adjust_velocities, bool recompute_forces) {
@@ -174,114 +193,200 @@ void Simulation::set_wall_geometry_from_state() {
 
 void Simulation::compute_forces() { evaluate_forces(false, false); }
 
+void Simulation::index_rows() {
+  // pairs are sorted by `first`: rows_[i] … rows_[i + 1] are the pairs with first == i
+  const std::size_t n = p_.size();
+  rows_.assign(n + 1, 0);
+  for (const std::uint32_t i : pairs_.first) ++rows_[i + 1];
+  for (std::size_t i = 0; i < n; ++i) rows_[i + 1] += rows_[i];
+}
+
+namespace {
+
+// Everything the force pass reads and writes, passed by value into the threads so that the
+// pointers live in registers (a store through the uint8_t state pointer may alias any memory,
+// which would otherwise force every shared pointer to be reloaded after it).
+struct ForcePass {
+  NormalSpringDashpot normal;
+  TangentialCundallStrack tangential;
+  double dt, hdt;
+  bool update_history, kick;
+  Box box;
+  const std::uint32_t *first, *second, *off, *inc, *rows;
+  double *xi, *pfx, *pfy, *pft;
+  std::uint8_t* state;
+  const double *x, *y, *rad, *mass, *inertia;
+  double *vx, *vy, *om, *fx, *fy, *tq;
+  const Group* grp;
+};
+
+// The sum over particle i's pairs in increasing pair order (fixed: independent of threads),
+// fused with the second half-kick of velocity Verlet.
+inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
+  double sx = 0.0, sy = 0.0, st = 0.0;
+  const std::uint32_t* const inc = k.inc;
+  const double* const pfx = k.pfx;
+  const double* const pfy = k.pfy;
+  const double* const pft = k.pft;
+  for (std::uint32_t s = k.off[i]; s < k.off[i + 1]; ++s) {
+    const std::uint32_t e = inc[s];
+    const std::uint32_t q = e >> 1;
+    // the force on `second` is minus the pair's (x + (−p) is exactly x − p: no branch)
+    const double sign = 1.0 - 2.0 * static_cast<double>(e & 1u);
+    sx += sign * pfx[q];
+    sy += sign * pfy[q];
+    st += pft[q];
+  }
+  const double t = -k.rad[i] * st;
+  k.fx[i] = sx;
+  k.fy[i] = sy;
+  k.tq[i] = t;
+  if (k.kick && k.grp[i] == Group::free) {
+    const double im = 1.0 / k.mass[i];
+    k.vx[i] += sx * im * k.hdt;
+    k.vy[i] += sy * im * k.hdt;
+    k.om[i] += t / k.inertia[i] * k.hdt;
+  }
+}
+
+// Particles [lo, hi) in blocks: the pairs with first in the block (one flat loop, no branches
+// on the unpredictable contact and sliding conditions), then each particle's sum and kick — all
+// pairs of particle i are done by then (a pair (a, i) has a < i, and no later pair reads i) —
+// except for particles with a pair before pair q_lo (computed by another thread), which are
+// appended to `waiting`.
+void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
+                std::vector<std::ptrdiff_t>& waiting) {
+  const std::uint32_t* const first = k.first;
+  const std::uint32_t* const second = k.second;
+  const std::uint32_t* const off = k.off;
+  const std::uint32_t* const inc = k.inc;
+  const std::uint32_t* const rows = k.rows;
+  double* const xi = k.xi;
+  double* const pfx = k.pfx;
+  double* const pfy = k.pfy;
+  double* const pft = k.pft;
+  std::uint8_t* const state = k.state;
+  const double* const x = k.x;
+  const double* const y = k.y;
+  const double* const rad = k.rad;
+  const double* const mass = k.mass;
+  const double* const vx = k.vx;
+  const double* const vy = k.vy;
+  const double* const om = k.om;
+  const Group* const grp = k.grp;
+  const Box box = k.box;
+  const double dt = k.dt;
+  const bool update_history = k.update_history;
+  constexpr std::ptrdiff_t block = 32;
+  for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
+    const std::ptrdiff_t b1 = std::min(hi, b0 + block);
+    const std::uint32_t q1 = rows[b1];
+    for (std::uint32_t q = rows[b0]; q < q1; ++q) {
+      const std::uint32_t i = first[q];
+      const std::uint32_t j = second[q];
+      const PairGeometry g = minimum_image(box, x[i], y[i], x[j], y[j]);
+      const double r2 = g.dx * g.dx + g.dy * g.dy;
+      const double rs = rad[i] + rad[j];
+      const bool touching = r2 < rs * rs;
+      // evaluated for every listed pair; a pair apart gets zeros (and no history) by selection
+      const double r = std::sqrt(r2);
+      const double inv_r = 1.0 / r;
+      const double nx = g.dx * inv_r;
+      const double ny = g.dy * inv_r;
+      const double overlap = rs - r;
+      const double dvx = vx[i] - vx[j] + g.dvx;
+      const double dvy = vy[i] - vy[j];
+      const double vn = dvx * nx + dvy * ny;
+      const double vt = -dvx * ny + dvy * nx - (rad[i] * om[i] + rad[j] * om[j]);
+      const bool free_i = grp[i] == Group::free;
+      const bool free_j = grp[j] == Group::free;
+      const double both = mass[i] * mass[j] / (mass[i] + mass[j]);
+      const double meff = select(free_i && free_j, both, select(free_i, mass[i], mass[j]));
+      const double fn = k.normal.force(overlap, vn, meff);
+      bool sliding = false;
+      double spring = xi[q];
+      const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
+      if (update_history) xi[q] = select(touching, spring, 0.0);
+      pfx[q] = select(touching, fn * nx - ft * ny, 0.0);
+      pfy[q] = select(touching, fn * ny + ft * nx, 0.0);
+      pft[q] = select(touching, ft, 0.0);
+      state[q] = static_cast<std::uint8_t>(touching) * static_cast<std::uint8_t>(1 + static_cast<int>(sliding));
+    }
+    for (std::ptrdiff_t i = b0; i < b1; ++i) {
+      if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {
+        waiting.push_back(i);
+      } else {
+        gather_kick(k, i);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void Simulation::evaluate_forces(bool update_history, bool kick) {
   const ContactParameters& c = settings_.contact;
-  const NormalSpringDashpot normal{c.k_n, c.eta_n, c.clip_attractive};
-  const TangentialCundallStrack tangential{c.k_t, c.eta_t, c.mu};
-  const double dt = settings_.dt;
-  const auto m = static_cast<std::ptrdiff_t>(pairs_.size());
-  const std::uint32_t* first = pairs_.first.data();
-  const std::uint32_t* second = pairs_.second.data();
-  double* xi = pairs_.xi.data();
-  std::uint8_t* state = pairs_.state.data();
-  double* pfx = pairs_.fx.data();
-  double* pfy = pairs_.fy.data();
-  double* pft = pairs_.ft.data();
-  const double* x = p_.x.data();
-  const double* y = p_.y.data();
-  const double* vx = p_.vx.data();
-  const double* vy = p_.vy.data();
-  const double* om = p_.omega.data();
-  const double* rad = p_.radius.data();
-  const double* mass = p_.mass.data();
-  const Group* grp = p_.group.data();
-  const Box box = box_;
+  ForcePass k{NormalSpringDashpot{c.k_n, c.eta_n, c.clip_attractive},
+              TangentialCundallStrack{c.k_t, c.eta_t, c.mu},
+              settings_.dt,
+              0.5 * settings_.dt,
+              update_history,
+              kick,
+              box_,
+              pairs_.first.data(),
+              pairs_.second.data(),
+              pairs_.offsets.data(),
+              pairs_.incident.data(),
+              rows_.data(),
+              pairs_.xi.data(),
+              pairs_.fx.data(),
+              pairs_.fy.data(),
+              pairs_.ft.data(),
+              pairs_.state.data(),
+              p_.x.data(),
+              p_.y.data(),
+              p_.radius.data(),
+              p_.mass.data(),
+              p_.inertia.data(),
+              p_.vx.data(),
+              p_.vy.data(),
+              p_.omega.data(),
+              p_.fx.data(),
+              p_.fy.data(),
+              p_.torque.data(),
+              p_.group.data()};
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const std::uint32_t* off = pairs_.offsets.data();
-  const std::uint32_t* inc = pairs_.incident.data();
-  double* fx = p_.fx.data();
-  double* fy = p_.fy.data();
-  double* tq = p_.torque.data();
-  double* kvx = p_.vx.data();
-  double* kvy = p_.vy.data();
-  double* kom = p_.omega.data();
-  const double* inertia = p_.inertia.data();
-  const double hdt = 0.5 * dt;
-  const int nt = thread_count(settings_.threads);
-  (void)nt;
-  // one parallel region: contact loop over pairs, then (after the implicit barrier) the gather
-  // over particles in a fixed order, fused with the second half-kick of velocity Verlet
-#pragma omp parallel num_threads(nt)
+  const std::uint32_t m = rows_[static_cast<std::size_t>(n)];
+  const std::uint32_t* rows = rows_.data();
+  const int nt = std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(n)));
+  // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
+  // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
+#pragma omp parallel num_threads(nt) firstprivate(k)
   {
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t q = 0; q < m; ++q) {
-    const std::uint32_t i = first[q];
-    const std::uint32_t j = second[q];
-    const PairGeometry g = minimum_image(box, x[i], y[i], x[j], y[j]);
-    const double r2 = g.dx * g.dx + g.dy * g.dy;
-    const double rs = rad[i] + rad[j];
-    if (r2 >= rs * rs) {
-      if (update_history) xi[q] = 0.0;
-      state[q] = 0;
-      pfx[q] = 0.0;
-      pfy[q] = 0.0;
-      pft[q] = 0.0;
-      continue;
+    int t = 0, team = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    team = omp_get_num_threads();
+#endif
+    const auto split = [&](int part) -> std::ptrdiff_t {
+      if (part <= 0) return 0;
+      if (part >= team) return n;
+      const std::uint64_t target = static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(team);
+      return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
+    };
+    const std::ptrdiff_t lo = split(t), hi = split(t + 1);
+    std::vector<std::ptrdiff_t> waiting;
+    force_pass(k, lo, hi, rows[lo], waiting);
+    if (team > 1) {
+#pragma omp barrier
+      for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
     }
-    const double r = std::sqrt(r2);
-    const double nx = g.dx / r;
-    const double ny = g.dy / r;
-    const double overlap = rs - r;
-    const double dvx = vx[i] - vx[j] + g.dvx;
-    const double dvy = vy[i] - vy[j];
-    const double vn = dvx * nx + dvy * ny;
-    const double vt = -dvx * ny + dvy * nx - (rad[i] * om[i] + rad[j] * om[j]);
-    double meff;
-    if (grp[i] == Group::free && grp[j] == Group::free) {
-      meff = mass[i] * mass[j] / (mass[i] + mass[j]);
-    } else {
-      meff = (grp[i] == Group::free) ? mass[i] : mass[j];
-    }
-    const double fn = normal.force(overlap, vn, meff);
-    bool sliding = false;
-    double spring = xi[q];
-    const double ft = tangential.force(spring, vt, meff, fn, dt, sliding);
-    if (update_history) xi[q] = spring;
-    pfx[q] = fn * nx - ft * ny;
-    pfy[q] = fn * ny + ft * nx;
-    pft[q] = ft;
-    state[q] = sliding ? 2 : 1;
-  }
-#pragma omp for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    double sx = 0.0, sy = 0.0, st = 0.0;
-    for (std::uint32_t s = off[i]; s < off[i + 1]; ++s) {
-      const std::uint32_t e = inc[s];
-      const std::uint32_t q = e >> 1;
-      if (e & 1u) {
-        sx -= pfx[q];
-        sy -= pfy[q];
-      } else {
-        sx += pfx[q];
-        sy += pfy[q];
-      }
-      st += pft[q];
-    }
-    fx[i] = sx;
-    fy[i] = sy;
-    tq[i] = -rad[i] * st;
-    if (kick && grp[i] == Group::free) {
-      const double im = 1.0 / mass[i];
-      kvx[i] += sx * im * hdt;
-      kvy[i] += sy * im * hdt;
-      kom[i] += tq[i] / inertia[i] * hdt;
-    }
-  }
   }  // omp parallel
   wall_force_ = 0.0;
   if (wall_.enabled) {
+    const Group* grp = p_.group.data();
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (grp[i] == Group::wall) wall_force_ += fx[i];
+      if (grp[i] == Group::wall) wall_force_ += p_.fx[static_cast<std::size_t>(i)];
     }
   }
 }
@@ -386,7 +491,9 @@ bool Simulation::needs_rebuild() const {
 
 void Simulation::step() {
   integrate_first_half();
-  if (needs_rebuild()) rebuild_neighbors();
+  const bool sort = settings_.sort_every > 0 && (steps_ + 1) % settings_.sort_every == 0;
+  if (sort) (void)sort_particles();
+  if (sort || needs_rebuild()) rebuild_neighbors();
   evaluate_forces(true, true);
   integrate_second_half();
   ++steps_;
@@ -491,6 +598,7 @@ void Simulation::restore(const Snapshot& s) {
   p_ = s.particles;
   box_ = s.box;
   pairs_ = s.pairs;
+  index_rows();
   disp_x_ = s.disp_x;
   disp_y_ = s.disp_y;
   affine_since_build_ = s.shift_since_build;

@@ -22,4 +22,24 @@ void Particles::resize(std::size_t n) {
   group.resize(n, Group::free);
 }
 
+namespace {
+
+template <class T>
+void permute_array(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<double> scratch;
+  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inertia}) {
+    permute_array(*v, order, scratch);
+  }
+  std::vector<Group> g;
+  permute_array(group, order, g);
+}
+
 }  // namespace rheochaos::dem

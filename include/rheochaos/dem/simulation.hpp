@@ -19,6 +19,11 @@ struct SimulationSettings {
   double dt = 0.05;     // time step; must resolve the binary contact time (see check_time_step)
   double skin = 0.3;    // Verlet skin
   int threads = 0;      // OpenMP threads for the loops (0: OpenMP default)
+  // Re-sort the particles in cell order (memory locality) at construction and at every step
+  // number that is a multiple of sort_every (0: never). Sorting permutes the particles (and
+  // their pairs, contact history included); the physics is unchanged, the order of the force
+  // sums, hence the last bits, are not. Fixed steps keep a resumed run bit-for-bit.
+  std::uint64_t sort_every = 1000;
 };
 
 // Top-wall (stress control) parameters: the wall particles move as one rigid body along x with
@@ -107,6 +112,12 @@ class Simulation {
   // Direct access for tests and protocols that edit the state (call compute_forces after).
   Particles& mutable_particles() { return p_; }
   void rebuild_neighbors();
+  // Sorts the particles in cell order now (as at a sorting step) and returns the permutation
+  // (new index k holds the particle that had index order[k]); empty if nothing was sorted
+  // (small systems searched without cells). The pair list stays valid (renumbered); forces
+  // are not re-evaluated.
+  std::vector<std::uint32_t> sort_particles();
+  [[nodiscard]] std::uint64_t sorts() const { return sorts_; }
 
  private:
   void evaluate_forces(bool update_history, bool kick);
@@ -114,6 +125,7 @@ class Simulation {
   void integrate_second_half();
   [[nodiscard]] bool needs_rebuild() const;
   void set_wall_geometry_from_state();
+  void index_rows();
 
   Particles p_;
   Box box_;
@@ -131,6 +143,8 @@ class Simulation {
   double strain_ = 0.0;
   std::uint64_t steps_ = 0;
   double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
+  std::uint64_t sorts_ = 0;
+  std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

@@ -23,6 +23,9 @@ struct Particles {
   // A disk of radius r and mass m (moment of inertia m r²/2), at rest.
   void add(double px, double py, double r, double m = 1.0, Group g = Group::free);
   void resize(std::size_t n);
+  // Reorders every per-particle array: particle k of the result is particle order[k] of before
+  // (order a permutation of 0 … N−1).
+  void permute(const std::vector<std::uint32_t>& order);
 };
 
 // Rectangular box [0, lx) × [0, ly). periodic_y: Lees–Edwards periodic in y, the image above

@@ -231,10 +231,13 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
   for (std::uint32_t s = k.off[i]; s < k.off[i + 1]; ++s) {
     const std::uint32_t e = inc[s];
     const std::uint32_t q = e >> 1;
-    // the force on `second` is minus the pair's (x + (−p) is exactly x − p: no branch)
-    const double sign = 1.0 - 2.0 * static_cast<double>(e & 1u);
-    sx += sign * pfx[q];
-    sy += sign * pfy[q];
+    if (e & 1u) {
+      sx -= pfx[q];
+      sy -= pfy[q];
+    } else {
+      sx += pfx[q];
+      sy += pfy[q];
+    }
     st += pft[q];
   }
   const double t = -k.rad[i] * st;
@@ -249,11 +252,12 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
   }
 }
 
-// Particles [lo, hi) in blocks: the pairs with first in the block (one flat loop, no branches
-// on the unpredictable contact and sliding conditions), then each particle's sum and kick — all
-// pairs of particle i are done by then (a pair (a, i) has a < i, and no later pair reads i) —
-// except for particles with a pair before pair q_lo (computed by another thread), which are
-// appended to `waiting`.
+// Particles [lo, hi) in blocks of 32: the pairs with first in the block (one flat loop), then
+// each particle's sum and kick — all pairs of particle i are done by then (a pair (a, i) has
+// a < i, and no later pair reads i) — except for particles with a pair before pair q_lo
+// (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
+// computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
+// more than the mispredicted contact/sliding branches save.)
 void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
                 std::vector<std::ptrdiff_t>& waiting) {
   const std::uint32_t* const first = k.first;
@@ -287,8 +291,14 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const PairGeometry g = minimum_image(box, x[i], y[i], x[j], y[j]);
       const double r2 = g.dx * g.dx + g.dy * g.dy;
       const double rs = rad[i] + rad[j];
-      const bool touching = r2 < rs * rs;
-      // evaluated for every listed pair; a pair apart gets zeros (and no history) by selection
+      if (r2 >= rs * rs) {
+        if (update_history) xi[q] = 0.0;
+        state[q] = 0;
+        pfx[q] = 0.0;
+        pfy[q] = 0.0;
+        pft[q] = 0.0;
+        continue;
+      }
       const double r = std::sqrt(r2);
       const double inv_r = 1.0 / r;
       const double nx = g.dx * inv_r;
@@ -298,19 +308,21 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const double dvy = vy[i] - vy[j];
       const double vn = dvx * nx + dvy * ny;
       const double vt = -dvx * ny + dvy * nx - (rad[i] * om[i] + rad[j] * om[j]);
-      const bool free_i = grp[i] == Group::free;
-      const bool free_j = grp[j] == Group::free;
-      const double both = mass[i] * mass[j] / (mass[i] + mass[j]);
-      const double meff = select(free_i && free_j, both, select(free_i, mass[i], mass[j]));
+      double meff;
+      if (grp[i] == Group::free && grp[j] == Group::free) {
+        meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      } else {
+        meff = (grp[i] == Group::free) ? mass[i] : mass[j];
+      }
       const double fn = k.normal.force(overlap, vn, meff);
       bool sliding = false;
       double spring = xi[q];
       const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
-      if (update_history) xi[q] = select(touching, spring, 0.0);
-      pfx[q] = select(touching, fn * nx - ft * ny, 0.0);
-      pfy[q] = select(touching, fn * ny + ft * nx, 0.0);
-      pft[q] = select(touching, ft, 0.0);
-      state[q] = static_cast<std::uint8_t>(touching) * static_cast<std::uint8_t>(1 + static_cast<int>(sliding));
+      if (update_history) xi[q] = spring;
+      pfx[q] = fn * nx - ft * ny;
+      pfy[q] = fn * ny + ft * nx;
+      pft[q] = ft;
+      state[q] = sliding ? 2 : 1;
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
       if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {

@@ -22,10 +22,12 @@ Packing packing(std::size_t n, double phi, std::uint64_t seed) {
   return prepare_packing(s);
 }
 
-Simulation sheared(const Packing& pk, double rate, int threads = 1, double mu = 2.0) {
+Simulation sheared(const Packing& pk, double rate, int threads = 1, double mu = 2.0,
+                   std::uint64_t sort_every = SimulationSettings{}.sort_every) {
   SimulationSettings s;
   s.threads = threads;
   s.contact.mu = mu;
+  s.sort_every = sort_every;
   Simulation sim(pk.particles, pk.box, s);
   sim.set_shear_rate(rate, true);
   return sim;
@@ -119,31 +121,158 @@ TEST(DemDynamics, ContactHistorySurvivesRebuilds) {
 }
 
 TEST(DemDynamics, ResultsIndependentOfThreadCount) {
+  // bit-identical, re-sorting every 50 steps included (documented: no tolerance)
   const auto pk = packing(1000, 0.8, 14);
-  auto one = sheared(pk, 0.01, 1);
-  auto two = sheared(pk, 0.01, 2);
+  auto one = sheared(pk, 0.01, 1, 2.0, 50);
+  auto two = sheared(pk, 0.01, 2, 2.0, 50);
   one.run(200);
   two.run(200);
+  EXPECT_EQ(one.sorts(), 5u);  // at construction and steps 50, 100, 150, 200
   for (std::size_t i = 0; i < pk.particles.size(); ++i) {
     ASSERT_EQ(one.particles().x[i], two.particles().x[i]);
     ASSERT_EQ(one.particles().vy[i], two.particles().vy[i]);
+    ASSERT_EQ(one.particles().omega[i], two.particles().omega[i]);
   }
+  EXPECT_EQ(one.pairs().xi, two.pairs().xi);
+  EXPECT_EQ(one.measure().sigma_xy, two.measure().sigma_xy);
+}
+
+namespace {
+
+// A packing in scrambled order with unique masses (identity of a particle after re-sorts).
+Packing scrambled(std::size_t n, std::uint64_t seed) {
+  const Packing pk = packing(n, 0.8, seed);
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<std::uint32_t>((k * 7919) % n);
+  Packing out = pk;
+  out.particles.permute(order);
+  for (std::size_t k = 0; k < n; ++k) {
+    out.particles.mass[k] = 1.0 + 1e-3 * static_cast<double>(k) / static_cast<double>(n);
+    out.particles.inertia[k] = 0.5 * out.particles.mass[k] * out.particles.radius[k] * out.particles.radius[k];
+  }
+  return out;
+}
+
+std::map<double, std::size_t> by_mass(const Particles& p) {
+  std::map<double, std::size_t> where;
+  for (std::size_t i = 0; i < p.size(); ++i) where[p.mass[i]] = i;
+  return where;
+}
+
+}  // namespace
+
+TEST(DemSorting, ResortPermutesStateAndKeepsContactHistoryBitForBit) {
+  const auto pk = scrambled(600, 31);
+  auto sim = sheared(pk, 0.02, 1, 2.0, 0);
+  sim.run(200);
+  EXPECT_EQ(sim.sorts(), 0u);
+  const Particles before = sim.particles();
+  const PairList pairs_before = sim.pairs();
+  const Measurement m_before = sim.measure();
+  const auto order = sim.sort_particles();
+  ASSERT_EQ(order.size(), before.size());
+  const Particles& after = sim.particles();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    ASSERT_EQ(after.x[k], before.x[order[k]]);
+    ASSERT_EQ(after.vx[k], before.vx[order[k]]);
+    ASSERT_EQ(after.omega[k], before.omega[order[k]]);
+    ASSERT_EQ(after.mass[k], before.mass[order[k]]);
+    ASSERT_EQ(after.fy[k], before.fy[order[k]]);
+  }
+  // every pair keeps ξ, state and its force (on the new `first`) exactly
+  std::map<std::pair<double, double>, std::size_t> old_pairs;
+  for (std::size_t q = 0; q < pairs_before.size(); ++q) {
+    old_pairs[{before.mass[pairs_before.first[q]], before.mass[pairs_before.second[q]]}] = q;
+  }
+  ASSERT_EQ(sim.pairs().size(), pairs_before.size());
+  int swapped = 0, history = 0;
+  for (std::size_t q = 0; q < sim.pairs().size(); ++q) {
+    ASSERT_LT(sim.pairs().first[q], sim.pairs().second[q]);
+    if (q > 0) {
+      ASSERT_LT(std::make_pair(sim.pairs().first[q - 1], sim.pairs().second[q - 1]),
+                std::make_pair(sim.pairs().first[q], sim.pairs().second[q]));
+    }
+    const double a = after.mass[sim.pairs().first[q]], b = after.mass[sim.pairs().second[q]];
+    auto it = old_pairs.find({a, b});
+    double sign = 1.0;
+    if (it == old_pairs.end()) {
+      it = old_pairs.find({b, a});
+      sign = -1.0;
+      ++swapped;
+    }
+    ASSERT_NE(it, old_pairs.end());
+    const std::size_t o = it->second;
+    ASSERT_EQ(sim.pairs().xi[q], pairs_before.xi[o]);
+    ASSERT_EQ(sim.pairs().state[q], pairs_before.state[o]);
+    ASSERT_EQ(sim.pairs().fx[q], sign * pairs_before.fx[o]);
+    ASSERT_EQ(sim.pairs().ft[q], pairs_before.ft[o]);
+    if (pairs_before.xi[o] != 0.0) ++history;
+  }
+  EXPECT_GT(swapped, 100);
+  EXPECT_GT(history, 100);
+  // the incidence lists are those of the renumbered list: each particle's pairs, increasing
+  const PairList& l = sim.pairs();
+  ASSERT_EQ(l.offsets.size(), after.size() + 1);
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    std::vector<std::uint32_t> expected;
+    for (std::size_t q = 0; q < l.size(); ++q) {
+      if (l.first[q] == i) expected.push_back(static_cast<std::uint32_t>(q << 1));
+      if (l.second[q] == i) expected.push_back(static_cast<std::uint32_t>(q << 1 | 1u));
+    }
+    const std::vector<std::uint32_t> listed(l.incident.begin() + l.offsets[i], l.incident.begin() + l.offsets[i + 1]);
+    ASSERT_EQ(listed, expected) << i;
+  }
+  // the measured state is the same but for the order of the sums
+  const Measurement m_after = sim.measure();
+  EXPECT_EQ(m_after.contacts, m_before.contacts);
+  EXPECT_NEAR(m_after.sigma_xy, m_before.sigma_xy, 1e-12 * std::fabs(m_before.sigma_xy));
+  EXPECT_NEAR(m_after.pressure, m_before.pressure, 1e-12 * m_before.pressure);
+}
+
+TEST(DemSorting, RunSortedEvery20StepsEqualsUnsortedRunToRoundOff) {
+  const auto pk = scrambled(600, 32);
+  auto plain = sheared(pk, 0.02, 1, 2.0, 0);
+  auto sorted = sheared(pk, 0.02, 1, 2.0, 20);
+  double worst_sigma = 0.0, worst_x = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    plain.run(50);
+    sorted.run(50);
+    const auto a = plain.measure(), b = sorted.measure();
+    EXPECT_EQ(a.contacts, b.contacts);
+    worst_sigma = std::max(worst_sigma, std::fabs(a.sigma_xy - b.sigma_xy) / std::fabs(a.sigma_xy));
+    EXPECT_NEAR(a.kinetic_energy, b.kinetic_energy, 1e-9 * a.kinetic_energy);
+  }
+  EXPECT_EQ(sorted.sorts(), 16u);
+  EXPECT_EQ(plain.sorts(), 0u);
+  const auto where = by_mass(sorted.particles());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < plain.particles().size(); ++i) {
+    const std::size_t k = where.at(plain.particles().mass[i]);
+    if (k != i) ++moved;
+    worst_x = std::max(worst_x, std::fabs(plain.particles().x[i] - sorted.particles().x[k]));
+    worst_x = std::max(worst_x, std::fabs(plain.particles().vy[i] - sorted.particles().vy[k]));
+  }
+  EXPECT_GT(moved, 500u);           // the sorted run really reordered the particles
+  EXPECT_LT(worst_sigma, 1e-9);     // σ_xy agrees to round-off (amplified over 300 steps)
+  EXPECT_LT(worst_x, 1e-10);
 }
 
 TEST(DemDynamics, RestoredSnapshotContinuesBitForBit) {
   const auto pk = packing(500, 0.8, 15);
-  auto a = sheared(pk, 0.02);
+  auto a = sheared(pk, 0.02, 1, 2.0, 100);  // re-sorts at steps 200, 300, 400 after the snapshot
   a.run(150);
   const Snapshot snap = a.snapshot();
   a.run(250);
   SimulationSettings s;
   s.threads = 1;
+  s.sort_every = 100;
   Simulation b(pk.particles, pk.box, s);  // different state, then restored
   b.restore(snap);
   b.run(250);
   EXPECT_EQ(a.steps(), b.steps());
   EXPECT_EQ(a.time(), b.time());
   EXPECT_EQ(a.box().shift, b.box().shift);
+  EXPECT_EQ(b.sorts(), 1u + 3u);  // its construction, then 200, 300, 400
   for (std::size_t i = 0; i < pk.particles.size(); ++i) {
     ASSERT_EQ(a.particles().x[i], b.particles().x[i]);
     ASSERT_EQ(a.particles().vx[i], b.particles().vx[i]);

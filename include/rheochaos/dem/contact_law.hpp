@@ -8,18 +8,9 @@
 //              (with its dashpot) gives: ξ = −(F_t + η_t m_eff v_t)/k_t.
 //   torque     τ_i = −r_i F_t,  τ_j = −r_j F_t  (2D, z component)
 // m_eff = m_i m_j/(m_i + m_j). Units: the paper's (k = η = m = 1 fix force, time and mass).
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
 namespace rheochaos::dem {
-
-// c ? a : b without a branch (the contact loop's conditions are unpredictable: contact or not,
-// sliding or not); exact, NaN-free selection of the bits.
-[[nodiscard]] inline double select(bool c, double a, double b) {
-  const std::uint64_t mask = 0 - static_cast<std::uint64_t>(c);
-  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & mask) | (std::bit_cast<std::uint64_t>(b) & ~mask));
-}
 
 struct ContactParameters {
   double k_n = 1.0;    // normal spring constant [force/length]
@@ -41,7 +32,7 @@ struct NormalSpringDashpot {
   bool clip;
   [[nodiscard]] inline double force(double overlap, double v_n, double m_eff) const {
     const double f = k * overlap - eta * m_eff * v_n;
-    return select(clip && f < 0.0, 0.0, f);
+    return (clip && f < 0.0) ? 0.0 : f;
   }
 };
 
@@ -54,13 +45,15 @@ struct TangentialCundallStrack {
                                     bool& sliding) const {
     xi += v_t * dt;
     const double damp = eta * m_eff * v_t;
-    const double f_t = -k * xi - damp;
+    double f_t = -k * xi - damp;
     const double limit = mu * std::fabs(f_n);
-    sliding = std::fabs(f_t) > limit;
-    const double f_c = std::copysign(limit, f_t);
-    const double xi_c = (k > 0.0) ? -(f_c + damp) / k : 0.0;
-    xi = select(sliding, xi_c, xi);
-    return select(sliding, f_c, f_t);
+    sliding = false;
+    if (std::fabs(f_t) > limit) {
+      f_t = std::copysign(limit, f_t);
+      xi = (k > 0.0) ? -(f_t + damp) / k : 0.0;
+      sliding = true;
+    }
+    return f_t;
   }
 };
 

@@ -1,9 +1,12 @@
 #pragma once
 // Frictional-disk DEM: velocity-Verlet (translation and rotation, LAMMPS nve/sphere ordering:
 // the contact forces see the half-step velocities) with Lees–Edwards simple shear or a rigid top
-// wall driven by a shear force. One contact loop over the pair list (parallel over pairs), one
-// gather loop (parallel over particles, fixed order) — results are bit-identical for any number
-// of threads and a restored snapshot continues bit-for-bit.
+// wall driven by a shear force. Per step: one loop over the particles (kick and drift), then one
+// pass over the particles in blocks that evaluates the pairs (i, j > i) of a block and then sums
+// each particle's pairs in a fixed order, fused with the second half-kick (threads own
+// contiguous ranges of particles; one barrier for the particles whose pairs another thread
+// evaluated) — results are bit-identical for any number of threads and a restored snapshot
+// continues bit-for-bit. The particles are re-sorted in cell order every sort_every steps.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -23,7 +26,7 @@ struct SimulationSettings {
   // number that is a multiple of sort_every (0: never). Sorting permutes the particles (and
   // their pairs, contact history included); the physics is unchanged, the order of the force
   // sums, hence the last bits, are not. Fixed steps keep a resumed run bit-for-bit.
-  std::uint64_t sort_every = 1000;
+  std::uint64_t sort_every = 500;
 };
 
 // Top-wall (stress control) parameters: the wall particles move as one rigid body along x with

@@ -373,6 +373,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   const int nt = std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(n)));
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
   // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
+  if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
 #pragma omp parallel num_threads(nt) firstprivate(k)
   {
     int t = 0, team = 1;
@@ -380,6 +381,8 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     t = omp_get_thread_num();
     team = omp_get_num_threads();
 #endif
+    std::vector<std::ptrdiff_t>& waiting = waiting_[static_cast<std::size_t>(t)];
+    waiting.clear();
     const auto split = [&](int part) -> std::ptrdiff_t {
       if (part <= 0) return 0;
       if (part >= team) return n;
@@ -387,7 +390,6 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
       return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
     };
     const std::ptrdiff_t lo = split(t), hi = split(t + 1);
-    std::vector<std::ptrdiff_t> waiting;
     force_pass(k, lo, hi, rows[lo], waiting);
     if (team > 1) {
 #pragma omp barrier

@@ -8,6 +8,7 @@
 // evaluated) — results are bit-identical for any number of threads and a restored snapshot
 // continues bit-for-bit. The particles are re-sorted in cell order every sort_every steps.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -148,6 +149,7 @@ class Simulation {
   double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
+  std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

@@ -167,7 +167,11 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   // Full stencil per particle i, keeping j > i: every pair once, and the keys come out sorted
   // by (i, j) when the particles are visited in index order (threads take contiguous blocks of
   // i and their buffers are concatenated in order), so no global sort is needed.
-  const auto wrapc = [nx](long c) { return static_cast<std::size_t>(((c % nx) + nx) % nx); };
+  const auto wrapc = [nx](long c) {
+    if (c < 0) c += nx * ((-c + nx - 1) / nx);  // rare: the offset columns across the boundary
+    if (c >= nx) c -= nx * (c / nx);
+    return static_cast<std::size_t>(c);
+  };
   int nt = 1;
 #ifdef _OPENMP
   nt = threads > 0 ? threads : omp_get_max_threads();
@@ -185,12 +189,20 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
     std::vector<Key>& out = buffers[static_cast<std::size_t>(t)];
     out.reserve(static_cast<std::size_t>(4 * n / static_cast<std::size_t>(nt) + 16));
     std::vector<std::uint32_t> mine;
+    const double* const px = p.x.data();
+    const double* const py = p.y.data();
+    const double* const pr = p.radius.data();
+    const Group* const pg = p.group.data();
+    const std::uint32_t* const cell_start = start.data();
+    const std::uint32_t* const cell_members = members.data();
     const auto scan_cell = [&](std::size_t i, std::size_t c) {
-      for (auto s = start[c]; s < start[c + 1]; ++s) {
-        const std::uint32_t j = members[s];
-        if (j <= i || both_fixed(p, i, j)) continue;
-        const auto g = minimum_image(box, p.x[i], p.y[i], p.x[j], p.y[j]);
-        const double r = p.radius[i] + p.radius[j] + skin;
+      const double xi = px[i], yi = py[i], ri = pr[i];
+      const bool fixed_i = pg[i] != Group::free;
+      for (auto s = cell_start[c]; s < cell_start[c + 1]; ++s) {
+        const std::uint32_t j = cell_members[s];
+        if (j <= i || (fixed_i && pg[j] != Group::free)) continue;
+        const auto g = minimum_image(box, xi, yi, px[j], py[j]);
+        const double r = ri + pr[j] + skin;
         if (g.dx * g.dx + g.dy * g.dy < r * r) mine.push_back(j);
       }
     };

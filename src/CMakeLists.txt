@@ -10,6 +10,8 @@
 #   stability, analysis, fit, recording, sweep ← reports   (JSON forms of results, for the CLI and Python)
 #   model, numerics, pde ← fit       (least squares, flow-curve and Γ fits; io readers joined in apps)
 #   analysis, io ← sweep             (grids of classified runs: threads, MPI, resumable files)
+#   recording, sweep ← options       (every run type's named options: names, help, defaults,
+#                                     validation; the CLI's flags, config files, Python keywords)
 #
 # The umbrella target rheochaos::rheochaos links all of them.
 add_subdirectory(base)
@@ -24,4 +26,5 @@ add_subdirectory(dem)
 add_subdirectory(fit)
 add_subdirectory(recording)
 add_subdirectory(sweep)
+add_subdirectory(options)
 add_subdirectory(reports)

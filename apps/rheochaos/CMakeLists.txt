@@ -1,8 +1,8 @@
 # The commands as a library (the CLI robustness test calls run_cli in-process), main() apart.
 add_library(rheochaos_cli_commands STATIC
-  run_cli.cpp cli_support.cpp model_options.cpp stop_signals.cpp
+  run_cli.cpp cli_support.cpp stop_signals.cpp
   command_flowcurve.cpp command_stability.cpp command_phase_diagram.cpp command_dem.cpp command_integrate.cpp
-  command_spectrum.cpp command_lyapunov.cpp command_classify.cpp run_options.cpp
+  command_spectrum.cpp command_lyapunov.cpp command_classify.cpp
   command_fit.cpp command_sweep.cpp)
 target_include_directories(rheochaos_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rheochaos_cli_commands

@@ -134,27 +134,26 @@ const CLI::Validator Finite(
     },
     "FINITE");
 
-CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector<double>& values,
-                             const std::string& what, bool may_be_empty) {
-  std::string defaults;
-  for (double v : values) defaults += (defaults.empty() ? "" : " ") + base::format_value(v);
-  const auto assign = [&values, name](const CLI::results_t& inputs) {
-    values.clear();
-    if (inputs.size() == 1 && inputs.front().empty()) return true;  // given without values: empty
-    for (const auto& text : inputs) {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-        throw CLI::ValidationError(name, "'" + text + "' is not a finite number");
+void add_options(CLI::App& app, const options::OptionTable& table) {
+  using options::Kind;
+  for (const auto& o : table.options()) {
+    const std::string name = o.name;
+    CLI::Option* option = nullptr;
+    if (o.kind == Kind::flag) {
+      const auto given = [&table, name](std::int64_t count) { table.set(name, {count > 0 ? "true" : "false"}); };
+      option = app.add_flag_function("--" + name, given, o.help);
+    } else {
+      const auto given = [&table, name](const CLI::results_t& values) { return table.set(name, values), true; };
+      option = app.add_option(o.positional ? name : "--" + name, given, o.help)->default_str(o.shown_default);
+      option->type_name(o.kind == Kind::integer ? "INT" : o.kind == Kind::number || o.kind == Kind::numbers ? "FLOAT" : "TEXT");
+      if (o.kind == Kind::numbers || o.kind == Kind::texts) {
+        option->expected(o.may_be_empty ? 0 : 1, CLI::detail::expected_max_vector_size)->allow_extra_args(true);
+      } else {
+        option->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
       }
-      values.push_back(value);
     }
-    return true;
-  };
-  return app.add_option(name, assign, what + " (default: " + (defaults.empty() ? "none" : defaults) + ")")
-      ->type_name("FLOAT")
-      ->expected(may_be_empty ? 0 : 1, CLI::detail::expected_max_vector_size)
-      ->allow_extra_args(true);
+    option->group(o.group)->required(o.required);
+  }
 }
 
 std::string given_options(const CLI::App& app, const std::vector<std::string>& excluded) {

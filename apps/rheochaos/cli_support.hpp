@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "rheochaos/options/option_table.hpp"
 #include "rheochaos/reports/json_values.hpp"
 
 namespace rheochaos::cli {
@@ -59,11 +60,9 @@ void add_common_options(CLI::App& app, CommonOptions& options);
 // Rejects NaN and ±inf with a message naming the value.
 extern const CLI::Validator Finite;
 
-// A list of finite numbers, repeatable ("--length 2 5" or "--length 2 --length 5"); the given
-// values replace the defaults. With `may_be_empty`, the option without values ("--length",
-// TOML `length = []`) means the empty list.
-CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector<double>& values,
-                             const std::string& what, bool may_be_empty = false);
+// Adds every option of a library table (the table and the fields it binds must outlive `app`):
+// scalars take the last value given, lists accumulate ("--length 2 5" or "--length 2 --length 5").
+void add_options(CLI::App& app, const options::OptionTable& table);
 
 // Creates the directory if needed; throws std::runtime_error naming it if impossible.
 std::filesystem::path prepare_output_dir(const std::string& dir);

@@ -1,6 +1,6 @@
-// rheochaos integrate: implicit time integration of the 1D σ–w model — parses the options into a
-// pde::Run and calls recording::run_recorded (files, checkpoints, resume) with a progress bar
-// and the stop signals; prints the summary.
+// rheochaos integrate: implicit time integration of the 1D σ–w model — the library's run options
+// fill a pde::Run, recording::run_recorded writes the files, checkpoints and resumes, with a
+// progress bar and the stop signals; prints the summary.
 //
 //   ∂ₜγ̇ = ∂ᵧ²σ,   γ̇ = γ̇₀(σ) − w,   ∂ₜw = −(γ̇/Γ)(w − bσ)        (paper, Eq. 3)
 //
@@ -18,10 +18,10 @@
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/progress_bar.hpp"
+#include "rheochaos/options/run_options.hpp"
 #include "rheochaos/recording/pde_recorded_run.hpp"
 #include "rheochaos/reports/run_reports.hpp"
 #include "rheochaos/reports/run_text.hpp"
-#include "run_options.hpp"
 #include "stop_signals.hpp"
 
 namespace rheochaos::cli {
@@ -31,12 +31,11 @@ using base::format_value;
 
 struct IntegrateOptions {
   CommonOptions common;
-  RunOptions run;
+  options::RunRequest run;
+  options::RecordingRequest recording;
   std::string progress = "auto";
-  double checkpoint_interval = 60.0;  // wall-clock seconds
-  int field_every = 1;  // every k-th output row goes to fields.h5; 0: no field file
-  int stop_after = 0;   // test hook: behave as if SIGINT arrived after this many new output rows
-  bool resume = false, force = false;
+  int stop_after = 0;  // test hook: behave as if SIGINT arrived after this many new output rows
+  options::OptionTable table;
 };
 
 // Options that do not belong to the run (not stored in its checkpoint, not taken from it).
@@ -71,29 +70,25 @@ struct CliObserver final : pde::Observer {
 };
 
 int run(CLI::App& app, IntegrateOptions& o) {
-  const std::filesystem::path dir = o.common.output_dir;
-  base::require_positive("--checkpoint-interval", o.checkpoint_interval);
-  if (o.field_every < 0) throw std::invalid_argument("--field-every = " + std::to_string(o.field_every) + " must be >= 0");
+  auto out = o.recording.output;
+  out.directory = o.common.output_dir;
+  o.recording.output.directory = out.directory;
+  out.start = o.recording.start_mode();
   if (o.stop_after < 0) throw std::invalid_argument("--stop-after must be >= 0");
-  if (o.resume && o.force) throw std::invalid_argument("--resume and --force exclude each other");
-  if (o.resume && dir.empty()) throw std::invalid_argument("--resume needs --output DIR");
   std::optional<std::string> stored;
-  if (o.resume && (stored = stored_options(dir / "checkpoint.h5"))) apply_given_options(app, *stored, "checkpoint options");
-
+  if (out.start == io::StartMode::resume && (stored = stored_options(out.directory / "checkpoint.h5"))) {
+    apply_given_options(app, *stored, "checkpoint options");
+  }
   const pde::Run run = o.run.build();
-  recording::PdeOutputSettings out{dir,
-                                   o.resume  ? io::StartMode::resume
-                                   : o.force ? io::StartMode::force
-                                             : io::StartMode::fresh,
-                                   o.field_every, o.checkpoint_interval, {{"command", "integrate"}},
-                                   {{"cli_options", given_options(app, not_stored)}}};
+  out.metadata = {{"command", "integrate"}};
+  out.checkpoint_extras = {{"cli_options", given_options(app, not_stored)}};
   StopSignals signals;
   CliObserver cli(o, signals);
   recording::RecordedRun r;
   try {
     r = recording::run_recorded(run, out, {&cli}, signals.flag());
   } catch (const io::DifferentRunError& e) {
-    if (!o.resume || stored) throw;
+    if (out.start != io::StartMode::resume || stored) throw;
     throw io::DifferentRunError(std::string(e.what()) + " (its rheochaos did not store the options: give the run's own)");
   }
   for (const auto& warning : r.record.warnings) std::cerr << "rheochaos: warning: " << warning << '\n';
@@ -105,13 +100,12 @@ int run(CLI::App& app, IntegrateOptions& o) {
     }
     throw std::runtime_error(outcome.reason + saved);
   }
-
   auto j = reports::to_json(run, r);
-  if (!dir.empty()) {
-    j["output"] = dir.string();
-    write_json_file(dir / "summary.json", j);
+  if (!out.directory.empty()) {
+    j["output"] = out.directory.string();
+    write_json_file(out.directory / "summary.json", j);
   }
-  print_result(o.common, j, reports::to_text(r, dir.string()));
+  print_result(o.common, j, reports::to_text(r, out.directory.string()));
   if (outcome.status == pde::RunStatus::completed) return 0;
   report_stop("at t = " + format_value(outcome.t_reached), r.record.checkpoint);
   return signals.exit_code();
@@ -120,26 +114,16 @@ int run(CLI::App& app, IntegrateOptions& o) {
 }  // namespace
 
 void register_integrate(CLI::App& app, Registry& registry) {
-  auto options = std::make_shared<IntegrateOptions>();
-  auto& o = *options;
+  auto o = std::make_shared<IntegrateOptions>();
   auto* sub = app.add_subcommand("integrate", "Integrate the 1D sigma-w model in time (CVODE or IDA)");
-  add_common_options(*sub, o.common);
-  add_run_options(*sub, o.run);
-  const std::string group = "Output";
-  const auto add = [&](const std::string& name, auto& value, const std::string& what) {
-    return sub->add_option(name, value, what)->capture_default_str()->group(group);
-  };
-  add("--t-end", o.run.run.output.t_end, "Final time (> 0; a --resume may extend it)")->check(Finite)->group("Run");
-  add("--output-interval", o.run.run.output.interval, "Time between output rows")->check(Finite);
-  add("--field-every", o.field_every, "Write every k-th output row to fields.h5 (0: no field file)");
-  add("--checkpoint-interval", o.checkpoint_interval, "Wall-clock seconds between checkpoints")->check(Finite);
-  sub->add_flag("--resume", o.resume, "Continue the run in --output DIR from its checkpoint, with its options (flags "
-                "given must agree, except a later --t-end, which extends it)")->group(group);
-  sub->add_flag("--force", o.force, "Start over in an --output DIR that already holds a run")->group(group);
-  add_progress_option(*sub, o.progress, group);
-  add("--stop-after", o.stop_after, "Testing: stop as on SIGINT after this many new output rows")->group("");
-  take_last_values(*sub);
-  registry.push_back({sub, [options, sub] { return run(*sub, *options); }});
+  add_common_options(*sub, o->common);
+  options::add_run_options(o->table, o->run);
+  options::add_recording_options(o->table, o->run.run.output, o->recording);
+  options::add_progress_option(o->table, o->progress);
+  o->table.group("");
+  o->table.integer("stop-after", o->stop_after, "Testing: stop as on SIGINT after this many new output rows");
+  add_options(*sub, o->table);
+  registry.push_back({sub, [o, sub] { return run(*sub, *o); }});
 }
 
 }  // namespace rheochaos::cli

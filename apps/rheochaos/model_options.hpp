@@ -1,23 +1,19 @@
 #pragma once
-// Command-line/TOML options that define the σ–w model: b, c, Γ and the a(φ) law.
-#include <CLI/CLI.hpp>
+// The model options for a command that declares its other options with CLI11 itself (fit gamma).
+#include <memory>
 
-#include <string>
-
-#include "rheochaos/model/model_spec.hpp"
+#include "cli_support.hpp"
+#include "rheochaos/options/model_options.hpp"
 
 namespace rheochaos::cli {
 
-// The model flags fill a model::ModelSpec; --law-table names the file its (phi, a) rows come from.
-struct ModelOptions {
-  model::ModelSpec spec;
-  std::string law_table;
-
-  // Reads the table file if any and builds the parameters; throws std::invalid_argument.
-  [[nodiscard]] model::ModelParameters build() const;
+struct ModelOptions : options::ModelRequest {
+  std::shared_ptr<options::OptionTable> table = std::make_shared<options::OptionTable>();
 };
 
-// `with_gamma` is false for commands where Γ plays no role (the flow curve).
-void add_model_options(CLI::App& app, ModelOptions& options, bool with_gamma = true);
+inline void add_model_options(CLI::App& app, ModelOptions& o, bool with_gamma = true) {
+  options::add_model_options(*o.table, o, with_gamma);
+  add_options(app, *o.table);
+}
 
 }  // namespace rheochaos::cli

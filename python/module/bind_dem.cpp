@@ -12,6 +12,7 @@
 #include "json_to_python.hpp"
 #include "numpy_arrays.hpp"
 #include "python_callbacks.hpp"
+#include "rheochaos/options/dem_options.hpp"
 #include "rheochaos/recording/dem_files.hpp"
 #include "rheochaos/recording/dem_recorded_run.hpp"
 #include "rheochaos/reports/dem_reports.hpp"
@@ -23,40 +24,9 @@ namespace {
 
 namespace rec = rheochaos::recording;
 
-// The commands' flags (long names with _), with their defaults: the library's, except 2000
-// particles, for `dem stress` walls (feedback_time 0) and for `dem flowcurve` a rate scan
-// unless sigmas are given, as in the CLI.
-struct DemArgs {
-  DemArgs() {
-    system.packing.particles = 2000;
-    stress_feedback.feedback_time = 0.0;
-    stresses.sigmas.clear();  // a stress scan is asked for by giving them
-  }
-  dem::SystemSettings system;
-  dem::NumericsSettings numerics;
-  dem::OutputSchedule output;
-  double k = 1.0, eta = 1.0;
-  std::string input;
-  int blocks = 10, field_bins = 16, map_cells = 0;
-  dem::ShearProtocol shear;
-  dem::RateScan rates;
-  dem::StressScan stresses;
-  std::string drive_kind = "constant";
-  base::Drive drive = base::Drive::constant(0.01);
-  dem::WallsProtocol walls;
-  dem::FeedbackProtocol stress_feedback;
-
-  template <class P>
-  dem::Run<P> make_run(P protocol) const {  // as the CLI's make_run
-    dem::Run<P> run{system, numerics, std::move(protocol), output, std::nullopt};
-    run.system.contact.k_n = run.system.contact.k_t = k;
-    run.system.contact.eta_n = run.system.contact.eta_t = eta;
-    run.system.packing.skin = run.numerics.skin;
-    if (!input.empty()) run.system.configuration = rec::read_configuration(input);
-    run.protocol.blocks = blocks;
-    return run;
-  }
-};
+// The commands' flags (long names with _), with their defaults: the library's DEM request, which
+// the CLI fills too.
+using DemArgs = options::DemRequest;
 
 // The samples as columns, and the Python observer.
 struct SampleObserver final : dem::Observer {
@@ -84,9 +54,9 @@ struct SampleObserver final : dem::Observer {
 template <class P>
 py::dict run_protocol(const DemArgs& a, const dem::Run<P>& run, const std::string& command, const std::string& output,
                       bool resume, bool force, py::object observer) {
-  rec::DemOutputSettings out{output, resume, a.field_bins, a.map_cells, {{"command", "dem " + command}}};
+  auto out = a.output_settings(output, command);
+  out.resume = resume;
   out.force = force;
-  if (!a.input.empty()) out.metadata.emplace_back("input", a.input);
   PythonCallbacks callbacks(std::move(observer));
   SampleObserver samples(callbacks);
   std::optional<rec::DemRecordedRun> r;
@@ -179,10 +149,10 @@ void bind_dem(py::module_& m) {
       .def_property("layer", [](const DemArgs& a) { return a.walls.layer; }, [](DemArgs& a, double v) { a.walls.layer = v; })
       .def_property("wall_mass", [](const DemArgs& a) { return a.walls.wall_mass; },
                     [](DemArgs& a, double v) { a.walls.wall_mass = v; })
-      .def_property("feedback_time", [](const DemArgs& a) { return a.stress_feedback.feedback_time; },
-                    [](DemArgs& a, double v) { a.stress_feedback.feedback_time = v; })
-      .def_property("initial_rate", [](const DemArgs& a) { return a.stress_feedback.initial_rate; },
-                    [](DemArgs& a, double v) { a.stress_feedback.initial_rate = v; });
+      .def_property("feedback_time", [](const DemArgs& a) { return a.feedback.feedback_time; },
+                    [](DemArgs& a, double v) { a.feedback.feedback_time = v; })
+      .def_property("initial_rate", [](const DemArgs& a) { return a.feedback.initial_rate; },
+                    [](DemArgs& a, double v) { a.feedback.initial_rate = v; });
 
   m.def(
       "_dem",
@@ -193,14 +163,11 @@ void bind_dem(py::module_& m) {
           if (!a.stresses.sigmas.empty()) return run_protocol(a, a.make_run(a.stresses), command, output, resume, force, observer);
           return run_protocol(a, a.make_run(a.rates), command, output, resume, force, observer);
         }
-        if (command == "stress") {  // as the CLI's run_stress
-          auto walls = a.walls;
-          auto feedback = a.stress_feedback;
-          walls.sigma = feedback.sigma = a.drive;
-          walls.sigma.kind = feedback.sigma.kind = base::parse_drive_kind(a.drive_kind);
-          feedback.t_end = walls.t_end;
-          if (feedback.feedback_time > 0.0) return run_protocol(a, a.make_run(feedback), command, output, resume, force, observer);
-          return run_protocol(a, a.make_run(walls), command, output, resume, force, observer);
+        if (command == "stress") {
+          if (a.feedback.feedback_time > 0.0) {
+            return run_protocol(a, a.make_run(a.feedback_protocol()), command, output, resume, force, observer);
+          }
+          return run_protocol(a, a.make_run(a.walls_protocol()), command, output, resume, force, observer);
         }
         throw std::invalid_argument("dem command '" + command + "' is not shear | flowcurve | stress");
       },

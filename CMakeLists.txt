@@ -47,9 +47,9 @@ if(RHEOCHAOS_WITH_MPI)
   endif()
 endif()
 find_package(nlohmann_json 3.10 REQUIRED)  # the reports module's JSON (CLI and Python)
+find_package(tomlplusplus REQUIRED)  # the options module's config files and stored options
 if(RHEOCHAOS_BUILD_APPS OR RHEOCHAOS_BUILD_TESTS)
   find_package(CLI11 REQUIRED)
-  find_package(tomlplusplus REQUIRED)
 endif()
 
 include(GNUInstallDirs)

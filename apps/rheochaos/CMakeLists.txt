@@ -7,7 +7,7 @@ add_library(rheochaos_cli_commands STATIC
 target_include_directories(rheochaos_cli_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rheochaos_cli_commands
   PUBLIC rheochaos::rheochaos CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus rheochaos_warnings)
+  PRIVATE rheochaos_warnings)
 add_executable(rheochaos_cli main.cpp)
 set_target_properties(rheochaos_cli PROPERTIES OUTPUT_NAME rheochaos)
 target_link_libraries(rheochaos_cli PRIVATE rheochaos_cli_commands rheochaos_warnings)

@@ -1,6 +1,6 @@
 #pragma once
-// Shared plumbing of the rheochaos subcommands: the command tree, TOML config files, validators,
-// list options, output directories, JSON printing and figure rendering. Only the apps parse text.
+// Shared plumbing of the rheochaos subcommands: the command tree, the binding of the library's
+// option tables to CLI11, JSON printing and figure rendering. Only the apps parse argv.
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
@@ -10,14 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "rheochaos/options/common_options.hpp"
 #include "rheochaos/options/option_table.hpp"
 #include "rheochaos/reports/json_values.hpp"
 
 namespace rheochaos::cli {
 
-// A subcommand and what running it does (returns the process exit code).
+// A subcommand, its options (a library table: config files and stored options set it by name)
+// and what running it does (returns the process exit code).
 struct Command {
   CLI::App* app = nullptr;
+  options::OptionTable* table = nullptr;
   std::function<int()> run;
 };
 using Registry = std::vector<Command>;
@@ -32,37 +35,11 @@ int run_cli(int argc, char** argv);
 // Adds every subcommand to `app` (run_cli's tree; tests walk it).
 void register_commands(CLI::App& app, Registry& registry);
 
-// After parsing: an option given an empty value on the command line ("--phi ''") is bad input
-// (CLI11 would read it as 0 or as the default); then the --config file of the selected
-// subcommand: each key sets the option of that name unless the command line gave it (flags
-// override the file), through the option's own conversion and validators. TOML types must fit
-// the option: numbers for numeric options, strings for text, booleans for flags, arrays only
-// for list options (an empty array only where the list may be empty); empty strings, tables
-// named like an option, unknown keys, keys given twice, malformed TOML and unreadable files
-// throw CLI::ParseError subclasses with a one-line message naming the file and key.
-void check_values_and_apply_config(CLI::App& app);
-
-// The options of a parsed subcommand that were given (command line or config file), except
-// `excluded` (long names without dashes), as TOML text: stored with a run so that a resume takes
-// them back with apply_given_options (which, like a config file, sets only options not given
-// now; std::invalid_argument naming `source` if the text does not fit the command).
-[[nodiscard]] std::string given_options(const CLI::App& app, const std::vector<std::string>& excluded);
-void apply_given_options(CLI::App& app, const std::string& toml_text, const std::string& source);
-
-// Adds --config FILE, --json and --output DIR to a subcommand.
-struct CommonOptions {
-  std::string config_file;
-  bool json = false;
-  std::string output_dir;
-};
-void add_common_options(CLI::App& app, CommonOptions& options);
-
-// Rejects NaN and ±inf with a message naming the value.
-extern const CLI::Validator Finite;
+using CommonOptions = options::CommonRequest;
 
 // Adds every option of a library table (the table and the fields it binds must outlive `app`):
 // scalars take the last value given, lists accumulate ("--length 2 5" or "--length 2 --length 5").
-void add_options(CLI::App& app, const options::OptionTable& table);
+void add_options(CLI::App& app, options::OptionTable& table);
 
 // Creates the directory if needed; throws std::runtime_error naming it if impossible.
 std::filesystem::path prepare_output_dir(const std::string& dir);

@@ -21,10 +21,10 @@ void register_classify(CLI::App& app, Registry& registry) {
   };
   auto o = std::make_shared<Options>();
   auto* sub = app.add_subcommand("classify", "Classify a model run: stationary, jammed, periodic, quasi-periodic or chaotic");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_classify_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] {
+  registry.push_back({sub, &o->table, [o] {
     const auto run = o->request.run.build();
     const auto& s = o->request.settings;
     io::ProgressBar bar(0.0, s.lyapunov.transient + s.lyapunov.max_time, stderr,

@@ -142,10 +142,10 @@ void register_dem(CLI::App& app, Registry& registry) {
                        std::function<int(const Options&, CLI::App&)> run) {
     auto o = std::make_shared<Options>();
     auto* sub = dem_app->add_subcommand(name, what);
-    add_common_options(*sub, o->common);
+    options::add_common_options(o->table, o->common);
     declare(o->table, o->request);
     add_options(*sub, o->table);
-    registry.push_back({sub, [o, sub, run] { return run(*o, *sub); }});
+    registry.push_back({sub, &o->table, [o, sub, run] { return run(*o, *sub); }});
   };
   add("collide", "Two-disk head-on collision: restitution and contact time", options::add_collide_options,
       [](const Options& o, CLI::App&) { return run_collide(o); });

@@ -6,47 +6,31 @@
 
 #include "commands.hpp"
 #include "rheochaos/fit/fit_report.hpp"
+#include "rheochaos/options/fit_options.hpp"
 #include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "rheochaos/reports/run_text.hpp"
-#include "model_options.hpp"
-#include "rheochaos/base/validation.hpp"
 
 namespace rheochaos::cli {
 namespace {
 
 struct FitFlowCurveOptions {
   CommonOptions common;
-  std::vector<std::string> files;
-  std::vector<double> phi;
-  bool ignore_errors = false;
-  bool drop_unestimated = false;
-  bool no_law = false;
-  std::optional<double> density;
+  options::FlowCurveFitRequest request;
+  options::OptionTable table;
 };
 
 struct FitGammaOptions {
   CommonOptions common;
-  ModelOptions model;
-  std::string file;
-  double phi = 0.7975, sigma_before = 0.0, sigma = 0.0, t_step = 0.0, length = 10.0, plate_mass = 1.0;
-  int points = 65;
-  std::string bc = "walls";
-  fit::GammaFitSettings settings;
+  options::GammaFitRequest request;
+  options::OptionTable table;
 };
 
 int run_gamma(const FitGammaOptions& o) {
-  fit::StepExperiment e;
-  e.run.problem.phi = o.phi;
-  e.run.problem.model = o.model.build();
-  e.run.problem.bc = model::parse_boundary_condition(o.bc);
-  e.run.problem.drive = rheochaos::base::Drive::constant(o.sigma);
-  e.run.grid.length = o.length;
-  e.run.grid.points = o.points;
-  e.run.problem.plate_mass = o.plate_mass;
-  e.sigma_before = o.sigma_before;
-  const auto data = recording::read_step_response(o.file, o.t_step);
-  const fit::GammaFit result = fit::fit_gamma_step(data, e, o.settings);
+  const auto& r = o.request;
+  const auto experiment = r.experiment();
+  const auto data = recording::read_step_response(r.file, r.t_step);
+  const fit::GammaFit result = fit::fit_gamma_step(data, experiment, r.settings);
   const auto j = reports::to_json(result, data);
   if (!o.common.output_dir.empty()) write_json_file(prepare_output_dir(o.common.output_dir) / "fit.json", j);
   for (const auto& w : result.warnings) std::cerr << "rheochaos: warning: " << w << '\n';
@@ -57,25 +41,20 @@ int run_gamma(const FitGammaOptions& o) {
 }
 
 int run(const FitFlowCurveOptions& o) {
-  if (o.density) base::require_positive("density", *o.density);
-  if (!o.phi.empty() && o.phi.size() != o.files.size()) {
-    throw std::invalid_argument("--phi given " + std::to_string(o.phi.size()) + " times for " +
-                                std::to_string(o.files.size()) + " files (give it once per file, in order)");
-  }
+  const auto& r = o.request;
   std::vector<fit::FlowCurveData> data;
-  for (std::size_t k = 0; k < o.files.size(); ++k) {
-    recording::FlowCurveReading how{o.phi.empty() ? std::nullopt : std::optional(o.phi[k]), o.ignore_errors,
-                                    o.drop_unestimated};
+  for (std::size_t k = 0; k < r.files.size(); ++k) {
+    const auto how = r.reading(k);
     std::size_t dropped = 0;
-    data.push_back(recording::read_flow_curve_data(o.files[k], how, &dropped));
-    if (dropped > 0) std::cerr << "rheochaos: warning: " << o.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
+    data.push_back(recording::read_flow_curve_data(r.files[k], how, &dropped));
+    if (dropped > 0) std::cerr << "rheochaos: warning: " << r.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
   }
   const fit::FlowCurveFit flow = fit::fit_flow_curves(data);
   std::optional<fit::PowerLawFit> law;
-  if (!o.no_law && data.size() >= 3 && flow.valid_model()) law = fit::fit_power_law(flow);
+  if (!r.no_law && data.size() >= 3 && flow.valid_model()) law = fit::fit_power_law(flow);
   std::optional<fit::ModelUnits> units;
   if (flow.valid_model() && flow.b.value > 0) {
-    units = fit::model_units(flow.b.value, flow.c.value, o.density);
+    units = fit::model_units(flow.b.value, flow.c.value, r.density);
   }
   const auto j = reports::to_json(flow, law ? &*law : nullptr, units);
   if (!o.common.output_dir.empty()) {
@@ -103,34 +82,17 @@ void register_fit(CLI::App& app, Registry& registry) {
   fit->require_subcommand(1);
   auto o = std::make_shared<FitFlowCurveOptions>();
   auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs");
-  add_common_options(*sub, o->common);
-  sub->add_option("files", o->files, "Flow-curve files (DEM flowcurve.csv or CSV with sigma, gdot[, sigma_err, gdot_err])")
-      ->required()->check(CLI::ExistingFile);
-  sub->add_option("--phi", o->phi, "Packing fraction of each file, in order (default: the files' '# phi:' line)")
-      ->check(Finite);
-  sub->add_flag("--ignore-errors", o->ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
-  sub->add_flag("--drop-unestimated", o->drop_unestimated, "Drop points whose error is nan (too few samples)");
-  sub->add_flag("--no-law", o->no_law, "Do not fit the a(phi) power law (done for 3 or more files)");
-  sub->add_option("--density", o->density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units")
-      ->check(Finite);
-  registry.push_back({sub, [o] { return run(*o); }});
+  options::add_common_options(o->table, o->common);
+  options::add_flow_curve_fit_options(o->table, o->request);
+  add_options(*sub, o->table);
+  registry.push_back({sub, &o->table, [o] { return run(*o); }});
 
   auto g = std::make_shared<FitGammaOptions>();
   auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to the mean strain rate after a stress step (time_series.csv)");
-  add_common_options(*gamma, g->common);
-  add_model_options(*gamma, g->model, /*with_gamma=*/false);
-  gamma->add_option("file", g->file, "Time series (t, mean_gdot) of a model or DEM run")->required()->check(CLI::ExistingFile);
-  gamma->add_option("--sigma-before", g->sigma_before, "Stress before the step (stationary flow)")->required()->check(Finite);
-  gamma->add_option("--sigma", g->sigma, "Stress after the step")->required()->check(Finite);
-  gamma->add_option("--t-step", g->t_step, "Time of the step in the file (rows up to it are dropped)")->check(Finite);
-  gamma->add_option("--phi", g->phi, "Packing fraction")->check(Finite)->capture_default_str();
-  gamma->add_option("--bc", g->bc, "Boundary condition: walls | top | plate")->capture_default_str();
-  gamma->add_option("--length", g->length, "System size L")->check(Finite)->capture_default_str();
-  gamma->add_option("--points", g->points, "Grid nodes")->capture_default_str();
-  gamma->add_option("--plate-mass", g->plate_mass, "Plate mass per unit area (bc plate)")->check(Finite)->capture_default_str();
-  gamma->add_option("--gamma-min", g->settings.gamma_min, "Smallest Gamma of the starting scan")->check(Finite)->capture_default_str();
-  gamma->add_option("--gamma-max", g->settings.gamma_max, "Largest Gamma of the starting scan")->check(Finite)->capture_default_str();
-  registry.push_back({gamma, [g] { return run_gamma(*g); }});
+  options::add_common_options(g->table, g->common);
+  options::add_gamma_fit_options(g->table, g->request);
+  add_options(*gamma, g->table);
+  registry.push_back({gamma, &g->table, [g] { return run_gamma(*g); }});
 }
 
 }  // namespace rheochaos::cli

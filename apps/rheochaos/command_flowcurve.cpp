@@ -16,10 +16,10 @@ void register_flowcurve(CLI::App& app, Registry& registry) {
   };
   auto o = std::make_shared<Options>();
   auto* sub = app.add_subcommand("flowcurve", "Flow curve gdot(sigma) at one packing fraction");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_flow_curve_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] {
+  registry.push_back({sub, &o->table, [o] {
     const auto params = o->request.model.build();
     const auto table = stability::tabulate_flow_curve(params, o->request.phi, o->request.sigmas());
     if (!o->common.output_dir.empty()) recording::write_flow_curve_table(o->common.output_dir, table, params);

@@ -18,6 +18,7 @@
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/io/checkpoint.hpp"
 #include "rheochaos/io/progress_bar.hpp"
+#include "rheochaos/options/option_file.hpp"
 #include "rheochaos/options/run_options.hpp"
 #include "rheochaos/recording/pde_recorded_run.hpp"
 #include "rheochaos/reports/run_reports.hpp"
@@ -69,7 +70,7 @@ struct CliObserver final : pde::Observer {
   int rows = 0;
 };
 
-int run(CLI::App& app, IntegrateOptions& o) {
+int run(IntegrateOptions& o) {
   auto out = o.recording.output;
   out.directory = o.common.output_dir;
   o.recording.output.directory = out.directory;
@@ -77,11 +78,11 @@ int run(CLI::App& app, IntegrateOptions& o) {
   if (o.stop_after < 0) throw std::invalid_argument("--stop-after must be >= 0");
   std::optional<std::string> stored;
   if (out.start == io::StartMode::resume && (stored = stored_options(out.directory / "checkpoint.h5"))) {
-    apply_given_options(app, *stored, "checkpoint options");
+    options::apply_given_options(o.table, *stored, "checkpoint options");
   }
   const pde::Run run = o.run.build();
   out.metadata = {{"command", "integrate"}};
-  out.checkpoint_extras = {{"cli_options", given_options(app, not_stored)}};
+  out.checkpoint_extras = {{"cli_options", options::given_options(o.table, not_stored)}};
   StopSignals signals;
   CliObserver cli(o, signals);
   recording::RecordedRun r;
@@ -116,14 +117,14 @@ int run(CLI::App& app, IntegrateOptions& o) {
 void register_integrate(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<IntegrateOptions>();
   auto* sub = app.add_subcommand("integrate", "Integrate the 1D sigma-w model in time (CVODE or IDA)");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_run_options(o->table, o->run);
   options::add_recording_options(o->table, o->run.run.output, o->recording);
   options::add_progress_option(o->table, o->progress);
   o->table.group("");
   o->table.integer("stop-after", o->stop_after, "Testing: stop as on SIGINT after this many new output rows");
   add_options(*sub, o->table);
-  registry.push_back({sub, [o, sub] { return run(*sub, *o); }});
+  registry.push_back({sub, &o->table, [o] { return run(*o); }});
 }
 
 }  // namespace rheochaos::cli

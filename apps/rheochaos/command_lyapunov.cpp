@@ -49,10 +49,10 @@ int run(LyapunovOptions& o) {
 void register_lyapunov(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<LyapunovOptions>();
   auto* sub = app.add_subcommand("lyapunov", "Lyapunov exponents (tangent-linear equations, QR) of the model or a test system");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_lyapunov_command_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] { return run(*o); }});
+  registry.push_back({sub, &o->table, [o] { return run(*o); }});
 }
 
 }  // namespace rheochaos::cli

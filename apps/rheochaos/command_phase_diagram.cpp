@@ -17,10 +17,10 @@ void register_phase_diagram(CLI::App& app, Registry& registry) {
   };
   auto o = std::make_shared<Options>();
   auto* sub = app.add_subcommand("phase-diagram", "Phase diagram in (phi, sigma) from linear stability");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_phase_diagram_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] {
+  registry.push_back({sub, &o->table, [o] {
     const auto params = o->request.model.build();
     const auto diagram = stability::compute_phase_diagram(params, o->request.build());
     auto j = reports::to_json(diagram, params, /*with_boundaries=*/o->common.json);

@@ -42,10 +42,10 @@ int run(const SpectrumOptions& o) {
 void register_spectrum(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<SpectrumOptions>();
   auto* sub = app.add_subcommand("spectrum", "Power spectrum C(omega), peaks and background of a time series");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_spectrum_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] { return run(*o); }});
+  registry.push_back({sub, &o->table, [o] { return run(*o); }});
 }
 
 }  // namespace rheochaos::cli

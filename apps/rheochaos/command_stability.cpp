@@ -16,10 +16,10 @@ void register_stability(CLI::App& app, Registry& registry) {
   };
   auto o = std::make_shared<Options>();
   auto* sub = app.add_subcommand("stability", "Linear stability of stationary flow or the jammed state");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_stability_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] {
+  registry.push_back({sub, &o->table, [o] {
     const auto params = o->request.model.build();
     const auto a = stability::analyse_point(params, o->request.build());
     if (!o->common.output_dir.empty() && !a.dispersion.empty()) recording::write_dispersion(o->common.output_dir, a, params);

@@ -45,10 +45,10 @@ int run(SweepOptions& o) {
 void register_sweep(CLI::App& app, Registry& registry) {
   auto o = std::make_shared<SweepOptions>();
   auto* sub = app.add_subcommand("sweep", "Classify runs over a grid of two of phi, sigma, gamma, length (rows in DIR/sweep.csv)");
-  add_common_options(*sub, o->common);
+  options::add_common_options(o->table, o->common);
   options::add_sweep_options(o->table, o->request);
   add_options(*sub, o->table);
-  registry.push_back({sub, [o] { return run(*o); }});
+  registry.push_back({sub, &o->table, [o] { return run(*o); }});
 }
 
 }  // namespace rheochaos::cli

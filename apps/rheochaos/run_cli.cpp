@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "rheochaos/options/option_file.hpp"
 #include "rheochaos/version.hpp"
 
 namespace rheochaos::cli {
@@ -60,7 +61,9 @@ int run_cli(int argc, char** argv) {
     for (const auto& command : registry) {
       if (command.app->parsed() && (!selected || depth(command.app) > depth(selected->app))) selected = &command;
     }
-    if (selected) check_values_and_apply_config(*selected->app);
+    // The config file last: a key sets its option only if the command line did not.
+    const options::Option* config = selected ? selected->table->find("config") : nullptr;
+    if (config && config->given) options::apply_config_file(*selected->table, config->given_values.front());
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -68,11 +68,17 @@ unsigned long long parse_unsigned(const std::string& name, const std::string& te
 
 }  // namespace detail
 
-Option& OptionTable::add(Option option) {
-  if (find(option.name)) throw std::logic_error("option '" + option.name + "' declared twice");
-  option.group = group_;
-  options_.push_back(std::move(option));
-  return options_.back();
+Option& OptionTable::add(const std::string& name, Kind kind, const std::string& help, const std::string& shown,
+                         std::function<void(const std::vector<std::string>&)> assign) {
+  if (find(name)) throw std::logic_error("option '" + name + "' declared twice");
+  Option& o = options_.emplace_back();
+  o.name = name;
+  o.kind = kind;
+  o.help = help;
+  o.group = group_;
+  o.shown_default = shown;
+  o.assign = std::move(assign);
+  return o;
 }
 
 const Option* OptionTable::find(const std::string& name) const {
@@ -82,20 +88,27 @@ const Option* OptionTable::find(const std::string& name) const {
   return nullptr;
 }
 
-void OptionTable::set(const std::string& name, const std::vector<std::string>& values) const {
+void OptionTable::set(const std::string& name, const std::vector<std::string>& values) {
+  const auto it = std::find_if(options_.begin(), options_.end(), [&](const Option& o) { return o.name == name; });
+  if (it == options_.end()) throw std::invalid_argument("unknown option '" + name + "'");
+  it->assign(values);
+  it->given = true;
+  it->given_values = values;
+}
+
+bool OptionTable::given(const std::string& name) const {
   const Option* option = find(name);
-  if (!option) throw std::invalid_argument("unknown option '" + name + "'");
-  option->assign(values);
+  return option != nullptr && option->given;
 }
 
 Option& OptionTable::number(const std::string& name, double& field, const std::string& help) {
-  return add({name, help, {}, Kind::number, {}, base::format_value(field), false, false, false,
-              [&field, name](const std::vector<std::string>& v) { field = parse_number(name, single(name, v)); }});
+  return add(name, Kind::number, help, base::format_value(field),
+              [&field, name](const std::vector<std::string>& v) { field = parse_number(name, single(name, v)); });
 }
 
 Option& OptionTable::number(const std::string& name, std::optional<double>& field, const std::string& help) {
-  return add({name, help, {}, Kind::number, {}, field ? base::format_value(*field) : "", false, false, false,
-              [&field, name](const std::vector<std::string>& v) { field = parse_number(name, single(name, v)); }});
+  return add(name, Kind::number, help, field ? base::format_value(*field) : "",
+              [&field, name](const std::vector<std::string>& v) { field = parse_number(name, single(name, v)); });
 }
 
 Option& OptionTable::text(const std::string& name, std::string& field, const std::string& help,
@@ -103,23 +116,25 @@ Option& OptionTable::text(const std::string& name, std::string& field, const std
   const std::string shown = help + (choices.empty() || help.find(choices.front()) != std::string::npos
                                         ? ""
                                         : ": " + joined(choices));
-  return add({name, shown, {}, Kind::text, choices, field, false, false, false,
+  Option& o = add(name, Kind::text, shown, field,
               [&field, name, choices](const std::vector<std::string>& v) {
                 const std::string& value = single(name, v);
                 if (!choices.empty() && std::find(choices.begin(), choices.end(), value) == choices.end()) {
                   refuse(name, "'" + value + "' is not one of " + joined(choices));
                 }
                 field = value;
-              }});
+              });
+  o.choices = std::move(choices);
+  return o;
 }
 
 Option& OptionTable::flag(const std::string& name, bool& field, const std::string& help, bool negated) {
-  return add({name, help, {}, Kind::flag, {}, "", false, false, false,
+  return add(name, Kind::flag, help, "",
               [&field, name, negated](const std::vector<std::string>& v) {
                 const std::string value = v.empty() ? "true" : single(name, v);
                 if (value != "true" && value != "false") refuse(name, "'" + value + "' is not true or false");
                 field = (value == "true") != negated;
-              }});
+              });
 }
 
 Option& OptionTable::numbers(const std::string& name, std::vector<double>& field, const std::string& help,
@@ -131,7 +146,7 @@ Option& OptionTable::numbers(const std::string& name, std::vector<double>& field
   }
   // The default goes into the help: a list given without values means the empty list.
   const std::string shown = help + " (default: " + (defaults.empty() ? "none" : defaults) + ")";
-  return add({name, shown, {}, Kind::numbers, {}, "", false, false, may_be_empty,
+  Option& o = add(name, Kind::numbers, shown, "",
               [&field, name, may_be_empty](const std::vector<std::string>& v) {
                 std::vector<double> values;
                 const bool none = v.empty() || (v.size() == 1 && v.front().empty());
@@ -140,23 +155,29 @@ Option& OptionTable::numbers(const std::string& name, std::vector<double>& field
                   for (const auto& text : v) values.push_back(parse_number(name, text));
                 }
                 field = std::move(values);
-              }});
+              });
+  o.may_be_empty = may_be_empty;
+  return o;
 }
 
 Option& OptionTable::positional(const std::string& name, std::string& field, const std::string& help) {
-  return add({name, help, {}, Kind::text, {}, "", true, true, false,
-              [&field, name](const std::vector<std::string>& v) { field = single(name, v); }});
+  Option& o = add(name, Kind::text, help, "",
+              [&field, name](const std::vector<std::string>& v) { field = single(name, v); });
+  o.positional = o.required = true;
+  return o;
 }
 
 Option& OptionTable::positionals(const std::string& name, std::vector<std::string>& field, const std::string& help) {
-  return add({name, help, {}, Kind::texts, {}, "", true, true, false,
+  Option& o = add(name, Kind::texts, help, "",
               [&field, name](const std::vector<std::string>& v) {
                 if (v.empty()) refuse(name, "needs at least one value");
                 for (const auto& text : v) {
                   if (text.empty()) refuse(name, "empty value");
                 }
                 field = v;
-              }});
+              });
+  o.positional = o.required = true;
+  return o;
 }
 
 }  // namespace rheochaos::options

@@ -1,1 +1,1 @@
-rheochaos_add_test(test_options unit test_option_table.cpp test_requests.cpp)
+rheochaos_add_test(test_options unit test_option_table.cpp test_option_file.cpp test_requests.cpp)

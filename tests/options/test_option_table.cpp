@@ -12,7 +12,7 @@ namespace {
 using rheochaos::options::Kind;
 using rheochaos::options::OptionTable;
 
-std::string error_of(const OptionTable& t, const std::string& name, const std::vector<std::string>& values) {
+std::string error_of(OptionTable& t, const std::string& name, const std::vector<std::string>& values) {
   try {
     t.set(name, values);
   } catch (const std::invalid_argument& e) {

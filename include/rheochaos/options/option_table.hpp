@@ -32,6 +32,10 @@ struct Option {
   bool positional = false, required = false;
   bool may_be_empty = false;  // lists: given without values means the empty list
   std::function<void(const std::vector<std::string>&)> assign;
+  // Set by OptionTable::set: whether the option was given and its values as given (what a run
+  // stores so that a resume takes them back).
+  bool given = false;
+  std::vector<std::string> given_values;
 };
 
 class OptionTable {
@@ -56,13 +60,16 @@ class OptionTable {
   // Parses and assigns `values` (one element for scalars; for flags "true" or "false"; for
   // lists one per element, or a single "" meaning "given without values"). Throws
   // std::invalid_argument "--NAME: ..." naming the offending value.
-  void set(const std::string& name, const std::vector<std::string>& values) const;
+  void set(const std::string& name, const std::vector<std::string>& values);
 
   [[nodiscard]] const std::vector<Option>& options() const { return options_; }
   [[nodiscard]] const Option* find(const std::string& name) const;
+  [[nodiscard]] bool given(const std::string& name) const;
 
  private:
-  Option& add(Option option);  // the reference is valid until the next option is added
+  // The reference is valid until the next option is added.
+  Option& add(const std::string& name, Kind kind, const std::string& help, const std::string& shown,
+              std::function<void(const std::vector<std::string>&)> assign);
   std::vector<Option> options_;
   std::string group_ = "Options";  // "": hidden from the help (test hooks)
 };
@@ -76,8 +83,7 @@ unsigned long long parse_unsigned(const std::string& name, const std::string& te
 
 template <class Int>
 Option& OptionTable::integer(const std::string& name, Int& field, const std::string& help) {
-  Option o{name, help, {}, Kind::integer, {}, std::to_string(field), false, false, false, {}};
-  o.assign = [&field, name](const std::vector<std::string>& values) {
+  return add(name, Kind::integer, help, std::to_string(field), [&field, name](const std::vector<std::string>& values) {
     const std::string& text = detail::single_value(name, values);
     using limits = std::numeric_limits<Int>;
     if constexpr (std::is_signed_v<Int>) {
@@ -85,8 +91,7 @@ Option& OptionTable::integer(const std::string& name, Int& field, const std::str
     } else {
       field = static_cast<Int>(detail::parse_unsigned(name, text, limits::max()));
     }
-  };
-  return add(std::move(o));
+  });
 }
 
 }  // namespace rheochaos::options

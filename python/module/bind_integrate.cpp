@@ -122,12 +122,13 @@ py::dict integrate(const model::ModelSpec& model, const RunSpec& spec, const std
     }
     run.validate();
   }
-  const recording::PdeOutputSettings out{output,
+  recording::PdeOutputSettings out{output,
                                          resume  ? io::StartMode::resume
                                          : force ? io::StartMode::force
                                                  : io::StartMode::fresh,
                                          field_every, checkpoint_interval, {{"command", "integrate"}, {"source", "python"}},
                                          {}};
+  if (const auto stored = stored_run_options(model, spec)) out.checkpoint_extras = {{"cli_options", *stored}};
   out.validate();
 
   PythonCallbacks callbacks(std::move(observer));

@@ -5,6 +5,8 @@
 
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/io/profile_file.hpp"
+#include "rheochaos/options/option_file.hpp"
+#include "rheochaos/options/run_options.hpp"
 
 namespace py = pybind11;
 
@@ -86,6 +88,39 @@ pde::Run to_run(const model::ModelSpec& model, const RunSpec& s) {
   }
   run.validate();
   return run;
+}
+
+std::optional<std::string> stored_run_options(const model::ModelSpec& model, const RunSpec& s) {
+  if (model.law == "table") return std::nullopt;
+  options::RunRequest request;
+  options::RecordingRequest recording;
+  options::OptionTable table;
+  options::add_run_options(table, request);
+  options::add_recording_options(table, request.run.output, recording);
+  const auto number = [&table](const char* name, double value) { table.set(name, {base::format_value(value)}); };
+  const auto text = [&table](const char* name, const std::string& value) { table.set(name, {value}); };
+  for (const auto& [name, value] : {std::pair{"phi", s.phi}, {"sigma", s.sigma}, {"plate-mass", s.plate_mass},
+                                    {"length", s.length}, {"amplitude", s.amplitude}, {"rtol", s.rtol},
+                                    {"atol", s.atol}, {"max-step", s.max_step}, {"t-end", s.t_end},
+                                    {"output-interval", s.output_interval}, {"b", model.b}, {"c", model.c},
+                                    {"gamma", model.Gamma}, {"a-c", model.a_c}, {"phi-c", model.phi_c},
+                                    {"phi-sigma", model.phi_sigma}, {"phi-eta", model.phi_eta}, {"beta", model.beta}}) {
+    number(name, value);
+  }
+  if (!std::isnan(s.rate)) number("rate", s.rate);
+  if (model.a) number("a", *model.a);
+  for (const auto& [name, value] : {std::pair{"bc", s.bc}, {"initial", s.initial}, {"perturbation", s.perturbation},
+                                    {"scheme", s.scheme}, {"integrator", s.integrator},
+                                    {"linear-solver", s.linear_solver}, {"negative-stress", model.negative_stress},
+                                    {"relaxation", model.relaxation}}) {
+    text(name, value);
+  }
+  if (!model.law.empty()) text("law", model.law);
+  for (const auto& [name, value] : {std::pair{"mode", s.mode}, {"points", s.points}, {"krylov-dimension", s.krylov_dimension}}) {
+    table.set(name, {std::to_string(value)});
+  }
+  table.set("seed", {std::to_string(s.seed)});
+  return options::given_options(table, {});
 }
 
 void bind_run_spec(py::module_& m) {

@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "rheochaos/model/model_spec.hpp"
@@ -23,6 +24,12 @@ struct RunSpec {
 
 // The run these settings describe, validated (std::invalid_argument naming the value).
 [[nodiscard]] pde::Run to_run(const model::ModelSpec& model, const RunSpec& spec);
+
+// The run as the options `rheochaos integrate` would have been given (the text a CLI run stores
+// in its checkpoint, so that `integrate --resume` continues a run Python started), set through
+// the library's option table and so checked as the CLI checks its flags. None for a table law
+// (Python reads its file; the CLI would need --law-table).
+[[nodiscard]] std::optional<std::string> stored_run_options(const model::ModelSpec& model, const RunSpec& spec);
 
 void bind_run_spec(pybind11::module_& m);
 

@@ -105,6 +105,20 @@ def test_keyboard_interrupt_checkpoints_and_resumes_like_the_cli(cli, cli_run, t
     assert data_rows(tmp_path / "py" / "time_series.csv") == data_rows(tmp_path / "cli" / "time_series.csv")
 
 
+def test_a_run_python_started_resumes_with_the_cli_and_no_flags(cli, tmp_path):
+    # The checkpoint stores the run's options as the CLI does (cli_options), so `integrate
+    # --resume --output DIR` needs no other flag and continues exactly as Python's own resume.
+    args = dict(sigma=0.15, length=8.0, relaxation="positive", seed=3, **SMALL)
+    for name in ("py", "cli"):
+        with pytest.raises(KeyboardInterrupt):
+            rheochaos.integrate(output=tmp_path / name, observer=interrupt_at(5), **args)
+    by_cli = cli("integrate", "--resume", "--output", str(tmp_path / "cli"))
+    by_python = rheochaos.integrate(output=tmp_path / "py", resume=True, **args)
+    assert by_cli["resumed_from"] == 4.0 and by_cli["status"] == "completed" and by_cli["t_end"] == 12.0
+    assert_same(*cli_fields(by_python, by_cli, ignore=("output",)))
+    assert data_rows(tmp_path / "py" / "time_series.csv") == data_rows(tmp_path / "cli" / "time_series.csv")
+
+
 def test_sigint_stops_the_run_and_start_from_continues_it():
     # SIGINT from another thread while the run holds no GIL: the next output's signal check
     # raises KeyboardInterrupt. (Without it this run would take minutes.)

@@ -6,11 +6,11 @@
 
 #include "commands.hpp"
 #include "rheochaos/fit/fit_report.hpp"
+#include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "rheochaos/reports/run_text.hpp"
 #include "model_options.hpp"
-#include "rheochaos/base/validation.hpp"
 
 namespace rheochaos::cli {
 namespace {
@@ -21,8 +21,8 @@ struct FitFlowCurveOptions {
   std::vector<double> phi;
   bool ignore_errors = false;
   bool drop_unestimated = false;
-  bool no_law = false;
-  std::optional<double> density;
+  std::optional<double> jammed_below;
+  fit::FlowCurveStudySettings study;
 };
 
 struct FitGammaOptions {
@@ -57,39 +57,32 @@ int run_gamma(const FitGammaOptions& o) {
 }
 
 int run(const FitFlowCurveOptions& o) {
-  if (o.density) base::require_positive("density", *o.density);
   if (!o.phi.empty() && o.phi.size() != o.files.size()) {
     throw std::invalid_argument("--phi given " + std::to_string(o.phi.size()) + " times for " +
                                 std::to_string(o.files.size()) + " files (give it once per file, in order)");
   }
   std::vector<fit::FlowCurveData> data;
   for (std::size_t k = 0; k < o.files.size(); ++k) {
-    recording::FlowCurveReading how{o.phi.empty() ? std::nullopt : std::optional(o.phi[k]), o.ignore_errors,
-                                    o.drop_unestimated};
     std::size_t dropped = 0;
-    data.push_back(recording::read_flow_curve_data(o.files[k], how, &dropped));
+    data.push_back(recording::read_flow_curve_data(
+        o.files[k], {o.phi.empty() ? std::nullopt : std::optional(o.phi[k]), o.ignore_errors, o.drop_unestimated, o.jammed_below},
+        &dropped));
     if (dropped > 0) std::cerr << "rheochaos: warning: " << o.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
   }
-  const fit::FlowCurveFit flow = fit::fit_flow_curves(data);
-  std::optional<fit::PowerLawFit> law;
-  if (!o.no_law && data.size() >= 3 && flow.valid_model()) law = fit::fit_power_law(flow);
-  std::optional<fit::ModelUnits> units;
-  if (flow.valid_model() && flow.b.value > 0) {
-    units = fit::model_units(flow.b.value, flow.c.value, o.density);
-  }
-  const auto j = reports::to_json(flow, law ? &*law : nullptr, units);
+  const fit::FlowCurveStudy s = fit::study_flow_curves(data, o.study);
+  const auto j = reports::to_json(s.flow, s.law_or_null(), s.units);
   if (!o.common.output_dir.empty()) {
     const auto dir = prepare_output_dir(o.common.output_dir);
     write_json_file(dir / "fit.json", j);
-    recording::write_residuals(dir / "residuals.csv", data, flow);
-    if (units && (law || data.size() == 1)) {
-      std::ofstream(dir / "model.toml") << fit::model_file_text(flow, law ? &*law : nullptr, *units,
+    recording::write_residuals(dir / "residuals.csv", data, s.flow);
+    if (s.units && (s.law || data.size() == 1)) {
+      std::ofstream(dir / "model.toml") << fit::model_file_text(s.flow, s.law_or_null(), *s.units,
                                                                  {"rheochaos fit flowcurve: read with --config FILE"});
     }
   }
-  print_result(o.common, j, fit::report_text(flow, law ? &*law : nullptr, units));
-  if (!flow.valid_model()) {
-    std::cerr << "rheochaos: error: " << (flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + flow.why)
+  print_result(o.common, j, fit::report_text(s.flow, s.law_or_null(), s.units));
+  if (!s.flow.valid_model()) {
+    std::cerr << "rheochaos: error: " << (s.flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + s.flow.why)
               << " (best point printed above)\n";
     return exit_failure;
   }
@@ -110,9 +103,13 @@ void register_fit(CLI::App& app, Registry& registry) {
       ->check(Finite);
   sub->add_flag("--ignore-errors", o->ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
   sub->add_flag("--drop-unestimated", o->drop_unestimated, "Drop points whose error is nan (too few samples)");
-  sub->add_flag("--no-law", o->no_law, "Do not fit the a(phi) power law (done for 3 or more files)");
-  sub->add_option("--density", o->density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units")
+  sub->add_flag("!--no-law", o->study.fit_law, "Do not fit the a(phi) power law (done for 3 or more files)");
+  sub->add_option("--density", o->study.density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units")
       ->check(Finite);
+  sub->add_option("--jammed-below", o->jammed_below, "Points with rate <= this are jammed: constraints g(sigma) <= 0")
+      ->check(Finite);
+  sub->add_option("--constraint-tolerance", o->study.fit.constraint_tolerance,
+                  "Tolerance of the jammed-point constraints (default: 1e-3 x the median flowing rate)")->check(Finite);
   registry.push_back({sub, [o] { return run(*o); }});
 
   auto g = std::make_shared<FitGammaOptions>();

@@ -27,6 +27,10 @@ void FlowCurveData::validate() const {
                                   std::to_string(sigma.size()) + " points");
     }
   }
+  if (!jammed.empty() && jammed.size() != sigma.size()) {
+    throw std::invalid_argument(name + ": " + std::to_string(jammed.size()) + " jammed flags for " +
+                                std::to_string(sigma.size()) + " points");
+  }
   if (!std::isnan(phi) && !(phi > 0.0 && phi < 1.0)) {
     throw std::invalid_argument(name + ": phi = " + base::format_value(phi) + " is not in (0, 1)");
   }
@@ -38,11 +42,12 @@ void FlowCurveData::validate() const {
     if (!std::isfinite(gdot[i])) {
       throw std::invalid_argument(where(*this, i) + ": strain rate = " + base::format_value(gdot[i]) + " is not finite");
     }
+    if (is_jammed(i)) continue;  // a constraint: its rate and errors are not used
     if (gdot[i] <= 0.0) {
       throw std::invalid_argument(where(*this, i) + ": strain rate = " + base::format_value(gdot[i]) +
                                   " at sigma = " + base::format_value(sigma[i]) +
-                                  ": a jammed point, which would constrain g(sigma) <= 0 rather than be fitted as a "
-                                  "rate; such constraints are not supported yet, so remove the point");
+                                  ": a jammed point, which constrains g(sigma) <= 0 rather than being fitted as a "
+                                  "rate; flag it as jammed (--jammed-below RATE or a 'jammed' column)");
     }
     double total = 0.0;
     for (const auto& [label, errors] : {std::pair{"sigma error", &sigma_err}, std::pair{"rate error", &gdot_err}}) {
@@ -60,12 +65,32 @@ void FlowCurveData::validate() const {
   }
 }
 
+std::size_t FlowCurveData::jammed_count() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < jammed.size(); ++i) n += jammed[i] ? 1 : 0;
+  return n;
+}
+
+std::size_t FlowCurveData::mark_jammed_below(double rate) {
+  base::require_finite("jammed-below rate", rate);
+  if (jammed.empty()) jammed.assign(sigma.size(), false);
+  std::size_t flagged = 0;
+  for (std::size_t i = 0; i < sigma.size() && i < gdot.size(); ++i) {
+    if (!jammed[i] && gdot[i] <= rate) {
+      jammed[i] = true;
+      ++flagged;
+    }
+  }
+  return flagged;
+}
+
 std::size_t FlowCurveData::drop_unestimated_errors() {
   std::size_t kept = 0;
   const std::size_t n = sigma.size();
   for (std::size_t i = 0; i < n; ++i) {
     const bool unestimated = (!sigma_err.empty() && std::isnan(sigma_err[i])) || (!gdot_err.empty() && std::isnan(gdot_err[i]));
-    if (unestimated) continue;
+    if (unestimated && !is_jammed(i)) continue;  // a constraint does not use its errors
+    if (!jammed.empty()) jammed[kept] = jammed[i];
     sigma[kept] = sigma[i];
     gdot[kept] = gdot[i];
     if (!sigma_err.empty()) sigma_err[kept] = sigma_err[i];
@@ -74,6 +99,7 @@ std::size_t FlowCurveData::drop_unestimated_errors() {
   }
   sigma.resize(kept);
   gdot.resize(kept);
+  if (!jammed.empty()) jammed.resize(kept);
   if (!sigma_err.empty()) sigma_err.resize(kept);
   if (!gdot_err.empty()) gdot_err.resize(kept);
   return n - kept;

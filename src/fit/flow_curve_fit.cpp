@@ -25,12 +25,14 @@ struct Point {
   std::array<double, 3> value{}, slope{}, curvature{};
 };
 
-std::vector<Point> flatten(const std::vector<FlowCurveData>& data) {
+// The flowing points (jammed = false) or the jammed ones (jammed = true) of every set.
+std::vector<Point> flatten(const std::vector<FlowCurveData>& data, bool jammed) {
   const std::array<model::FlowCurve, 3> unit{model::FlowCurve{1.0, 0.0, 0.0}, model::FlowCurve{0.0, 1.0, 0.0},
                                              model::FlowCurve{0.0, 0.0, 1.0}};
   std::vector<Point> points;
   for (std::size_t d = 0; d < data.size(); ++d) {
     for (std::size_t i = 0; i < data[d].size(); ++i) {
+      if (data[d].is_jammed(i) != jammed) continue;
       Point p;
       p.set = d;
       p.sigma = data[d].sigma[i];
@@ -81,7 +83,25 @@ struct Objective {
     }
     return r;
   }
+
+  // Penalty of a jammed point, h(g/τ) (see the header), and its gradient.
+  double penalty(std::span<const double> x, const Point& p, double tau, std::array<double, 3>* gradient) const {
+    const double u = curve(x, p).strain_rate(p.sigma) / tau;
+    const double h = u <= 0.0 ? 0.0 : (u < 1.0 ? 0.5 * u * u : u - 0.5);
+    const double dh = u <= 0.0 ? 0.0 : std::min(u, 1.0);
+    if (gradient) {
+      for (std::size_t k = 0; k < 3; ++k) (*gradient)[k] = dh * p.value[k] / tau;
+    }
+    return h;
+  }
 };
+
+double median_rate(const std::vector<Point>& points) {
+  std::vector<double> r;
+  for (const auto& p : points) r.push_back(std::fabs(p.gdot));
+  std::nth_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(r.size() / 2), r.end());
+  return r[r.size() / 2];
+}
 
 // Start: the linear least-squares solution with weights 1/e_γ̇ (or relative weights 1/|γ̇|
 // without rate errors), moved into the bounds.
@@ -128,9 +148,10 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
     }
   }
   const std::size_t sets = data.size(), p = sets + 2;
-  const std::vector<Point> points = flatten(data);
+  const std::vector<Point> points = flatten(data, false);
+  const std::vector<Point> jammed = flatten(data, true);
   if (points.size() < p) {
-    throw std::invalid_argument("flow-curve fit: " + std::to_string(points.size()) + " points for " +
+    throw std::invalid_argument("flow-curve fit: " + std::to_string(points.size()) + " flowing points for " +
                                 std::to_string(p) + " parameters (a per data set, b, c): need at least " +
                                 std::to_string(p));
   }
@@ -138,18 +159,32 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
   LeastSquaresProblem problem;
   for (std::size_t d = 0; d < sets; ++d) problem.parameter_names.push_back(parameter_label(data, d));
   problem.parameter_names.insert(problem.parameter_names.end(), {"b", "c"});
-  problem.residuals = points.size();
+  problem.residuals = points.size() + jammed.size();
+  problem.penalties = jammed.size();
   problem.lower_bounds.assign(p, 0.0);
   const Objective objective{points, sets, weighted};
+  double tau = 0.0;
+  if (!jammed.empty()) {
+    if (settings.constraint_tolerance) base::require_positive("constraint tolerance", *settings.constraint_tolerance);
+    tau = settings.constraint_tolerance ? *settings.constraint_tolerance : 1e-3 * median_rate(points);
+    if (!(tau > 0.0)) throw std::invalid_argument("flow-curve fit: the flowing points' median rate is 0: give a constraint tolerance");
+  }
+  const std::size_t n = points.size();
   problem.residual = [&](std::span<const double> x, std::span<double> f) {
-    for (std::size_t i = 0; i < points.size(); ++i) f[i] = objective.residual(x, points[i], nullptr);
+    for (std::size_t i = 0; i < n; ++i) f[i] = objective.residual(x, points[i], nullptr);
+    for (std::size_t i = 0; i < jammed.size(); ++i) f[n + i] = objective.penalty(x, jammed[i], tau, nullptr);
   };
   problem.jacobian = [&](std::span<const double> x, JacobianView jacobian) {
-    for (std::size_t i = 0; i < points.size(); ++i) {
+    for (std::size_t i = 0; i < n + jammed.size(); ++i) {
       for (std::size_t j = 0; j < p; ++j) jacobian(i, j) = 0.0;
+      const Point& pt = i < n ? points[i] : jammed[i - n];
       std::array<double, 3> gradient{};
-      (void)objective.residual(x, points[i], &gradient);
-      const auto idx = indices(points[i], sets);
+      if (i < n) {
+        (void)objective.residual(x, pt, &gradient);
+      } else {
+        (void)objective.penalty(x, pt, tau, &gradient);
+      }
+      const auto idx = indices(pt, sets);
       for (std::size_t k = 0; k < 3; ++k) jacobian(i, idx[k]) = gradient[k];
     }
   };
@@ -164,7 +199,13 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
   FlowCurveFit fit;
   fit.parameter_names = problem.parameter_names;
   fit.points = points.size();
-  fit.dof = solution.dof;
+  fit.constraint_tolerance = tau;
+  for (const Point& pt : jammed) {
+    const double g = objective.curve(solution.x, pt).strain_rate(pt.sigma);
+    fit.constraints.push_back(FlowCurveConstraint{pt.set, pt.sigma, g, g > 0.0});
+    fit.active_constraints += g > 0.0 ? 1 : 0;
+  }
+  fit.dof = solution.dof + fit.active_constraints;
   fit.chi2 = solution.chi2;
   fit.chi2_dof = fit.dof > 0 ? fit.chi2 / static_cast<double>(fit.dof) : nan;
   fit.errors_given = weighted;
@@ -205,7 +246,7 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
 
   fit.residuals.assign(sets, {});
   fit.fitted.assign(sets, {});
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     fit.residuals[points[i].set].push_back(solution.residuals[i] / (weighted ? 1.0 : std::sqrt(scale)));
     fit.fitted[points[i].set].push_back(objective.curve(solution.x, points[i]).strain_rate(points[i].sigma));
   }
@@ -228,6 +269,12 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
   }
   if (!weighted && fit.dof == 0) {
     fit.warnings.push_back("no errors given and no degrees of freedom left: the errors cannot be estimated");
+  }
+  for (const auto& k : fit.constraints) {
+    if (k.g > tau) {
+      fit.warnings.push_back("the jammed point at sigma = " + base::format_value(k.sigma) + " is violated: g = " +
+                             base::format_value(k.g) + " > tolerance " + base::format_value(tau));
+    }
   }
   if (!fit.converged) fit.warnings.push_back("the fit did not converge: " + fit.why);
   return fit;

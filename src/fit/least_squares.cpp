@@ -17,8 +17,8 @@ using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowM
 void check_problem(const LeastSquaresProblem& problem, const std::vector<double>& start) {
   const std::size_t p = problem.parameter_names.size();
   if (p == 0) throw std::invalid_argument("least squares: no parameters");
-  if (problem.residuals < p) {
-    throw std::invalid_argument("least squares: " + std::to_string(problem.residuals) + " data for " +
+  if (problem.penalties > problem.residuals || problem.residuals - problem.penalties < p) {
+    throw std::invalid_argument("least squares: " + std::to_string(problem.residuals - std::min(problem.penalties, problem.residuals)) + " data for " +
                                 std::to_string(p) + " parameters (need at least as many data as parameters)");
   }
   if (start.size() != p) throw std::invalid_argument("least squares: start has the wrong size");
@@ -67,10 +67,10 @@ struct Reduced {
   }
 };
 
-// Covariance (JᵀJ)⁻¹ through the SVD of the column-scaled Jacobian; names the parameter of a
-// singular direction instead when J is rank deficient.
+// Covariance (JᵀJ)⁻¹ through the SVD of the column-scaled Jacobian of the data (penalties
+// excluded); names the parameter of a singular direction instead when J is rank deficient.
 void covariance_of(LeastSquaresResult& result, const LeastSquaresProblem& problem, double threshold) {
-  const std::size_t n = problem.residuals, p = problem.parameter_names.size();
+  const std::size_t n = problem.residuals - problem.penalties, p = problem.parameter_names.size();
   const Eigen::Map<const Matrix> jacobian(result.jacobian.data(), static_cast<Eigen::Index>(n),
                                           static_cast<Eigen::Index>(p));
   Eigen::VectorXd scale = jacobian.colwise().norm().transpose();
@@ -180,9 +180,10 @@ LeastSquaresResult solve_least_squares(const LeastSquaresProblem& problem, std::
   problem.jacobian(result.x, JacobianView(jacobian.data(), n, p));
   result.residuals = f;
   result.jacobian = jacobian;
+  const std::size_t data = n - problem.penalties;
   result.chi2 = 0.0;
-  for (double r : f) result.chi2 += r * r;
-  result.dof = n - p;
+  for (std::size_t i = 0; i < data; ++i) result.chi2 += f[i] * f[i];
+  result.dof = data - p;
   result.converged = last.converged && settled;
   result.why = settled ? last.why : "the active set of bounds did not settle after " + std::to_string(changes) + " changes";
   covariance_of(result, problem, settings.degeneracy_threshold);

@@ -74,6 +74,7 @@ FlowCurveTable read_flow_curve(const std::filesystem::path& path) {
   result.sigma = *sigma;
   if (const auto* e = find_column(table, {"rate_err", "gdot_err", "gamma_dot_err", "strain_rate_err"}, nullptr)) result.rate_err = *e;
   if (const auto* e = find_column(table, {"sigma_err", "sigma_xy_err", "stress_err"}, nullptr)) result.sigma_err = *e;
+  if (const auto* e = find_column(table, {"jammed"}, nullptr)) result.jammed = *e;
   for (const auto& [key, value] : result.metadata) {
     if (key == "control") result.control = value;
     if (key == "phi") {

@@ -1,5 +1,6 @@
 #include "rheochaos/recording/fit_files.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "rheochaos/io/csv_writer.hpp"
@@ -21,6 +22,11 @@ fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const
   d.phi = how.phi ? *how.phi : table.phi.value_or(d.phi);
   d.sigma = std::move(table.sigma);
   d.gdot = std::move(table.rate);
+  if (!table.jammed.empty()) {
+    d.jammed.resize(table.jammed.size());
+    for (std::size_t i = 0; i < table.jammed.size(); ++i) d.jammed[i] = table.jammed[i] != 0.0;
+  }
+  if (how.jammed_below) (void)d.mark_jammed_below(*how.jammed_below);
   if (!how.ignore_errors) {
     d.sigma_err = std::move(table.sigma_err);
     d.gdot_err = std::move(table.rate_err);
@@ -50,11 +56,19 @@ fit::StepResponseData read_step_response(const std::filesystem::path& path, doub
 
 void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
                      const fit::FlowCurveFit& f) {
-  io::CsvWriter csv(path, {"set", "phi", "sigma", "gdot", "gdot_fit", "residual"}, io::provenance());
+  io::CsvWriter csv(path, {"set", "phi", "sigma", "gdot", "gdot_fit", "residual", "jammed"}, io::provenance());
+  std::size_t next_constraint = 0;
   for (std::size_t k = 0; k < data.size(); ++k) {
+    std::size_t flowing = 0;
     for (std::size_t i = 0; i < data[k].size(); ++i) {
-      csv.write_row({static_cast<double>(k), data[k].phi, data[k].sigma[i], data[k].gdot[i], f.fitted[k][i],
-                     f.residuals[k][i]});
+      if (data[k].is_jammed(i)) {  // a constraint: the fitted g(σ) there, no residual
+        const double g = f.constraints.at(next_constraint++).g;
+        csv.write_row({static_cast<double>(k), data[k].phi, data[k].sigma[i], data[k].gdot[i], g, std::nan(""), 1.0});
+        continue;
+      }
+      csv.write_row({static_cast<double>(k), data[k].phi, data[k].sigma[i], data[k].gdot[i], f.fitted[k][flowing],
+                     f.residuals[k][flowing], 0.0});
+      ++flowing;
     }
   }
 }

@@ -11,6 +11,19 @@
 // on the parameters, and the Jacobian includes that dependence. Without errors every point has
 // weight 1 and the covariance is scaled by χ²/dof (the scatter of the data estimates the
 // error); with errors it is not, and χ²/dof measures the fit's quality.
+//
+// Jammed points (FlowCurveData::jammed: at rest at σ > 0) are constraints g(σⱼ) ≤ 0, not zeros:
+// each adds the one-sided penalty residual pⱼ = h(g(σⱼ)/τ), a smooth hinge with h(u) = 0 for
+// u ≤ 0 (no cost while the constraint holds), u²/2 for 0 < u < 1 and u − ½ beyond (h and h′
+// continuous, so the Jacobian is). τ is the constraint tolerance (settings; by default 10⁻³ of
+// the median |γ̇| of the flowing points): a violation by τ costs ¼ in the objective, as much as
+// a data point ½σ off, so at the solution an active constraint is violated by a small fraction
+// of τ (the fit reports g at every constraint). Penalties are not data: χ² sums the flowing
+// points only; an active constraint (g(σⱼ) > 0 at the solution, the penalty engaged) counts as
+// an equation, dof = points − parameters + active constraints. Like a bound, a constraint does
+// not enter the covariance (that of the data's Jacobian): the interval of a parameter pressed
+// against an active constraint is one-sided.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +40,15 @@ struct Estimate {
 
 struct FlowCurveFitSettings {
   LeastSquaresSettings solver;
+  std::optional<double> constraint_tolerance;  // τ of the jammed-point penalties (rate units), > 0
+};
+
+// One jammed point at the solution.
+struct FlowCurveConstraint {
+  std::size_t set = 0;  // index of its data set
+  double sigma = 0.0;
+  double g = 0.0;       // the fitted flow curve g(σ) there (≤ 0 when the constraint holds)
+  bool active = false;  // the constraint binds: g(σ) > 0 by a fraction of τ, penalty engaged
 };
 
 struct FlowCurveFit {
@@ -40,15 +62,18 @@ struct FlowCurveFit {
   std::vector<double> covariance;    // row-major, (N+2)², scaled by χ²/dof without errors
   std::vector<double> correlation;   // row-major, (N+2)²
   double chi2 = 0.0;
-  std::size_t points = 0;
-  std::size_t dof = 0;
+  std::size_t points = 0;            // flowing points (the data)
+  std::vector<FlowCurveConstraint> constraints;  // the jammed points, in the order of the data
+  double constraint_tolerance = 0.0;             // τ used (0 without constraints)
+  std::size_t active_constraints = 0;
+  std::size_t dof = 0;               // points − parameters + active constraints
   double chi2_dof = 0.0;             // NaN for dof = 0
   bool errors_given = false;         // weights from the data's errors (else unit weights)
   bool converged = false;
   std::string why;                   // how the solver stopped
   std::size_t iterations = 0;
-  std::vector<std::vector<double>> residuals;  // per data set, per point: rᵢ (normalised)
-  std::vector<std::vector<double>> fitted;     // per data set, per point: g(σᵢ) of the fit
+  std::vector<std::vector<double>> residuals;  // per data set, per flowing point: rᵢ (normalised)
+  std::vector<std::vector<double>> fitted;     // per data set, per flowing point: g(σᵢ) of the fit
   std::vector<std::string> warnings;           // e.g. a parameter at its bound
 
   // b and c at their bounds, or not converged: the set does not define a valid model.

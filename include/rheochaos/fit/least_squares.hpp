@@ -42,6 +42,10 @@ struct LeastSquaresProblem {
   std::function<void(std::span<const double> x, JacobianView jacobian)> jacobian;
   // Lower bound of each parameter (−∞: unbounded); empty: none bounded.
   std::vector<double> lower_bounds;
+  // The last `penalties` of the residuals are one-sided penalties of inequality constraints
+  // (zero where a constraint holds), not data: they steer the solver but count in neither χ²,
+  // dof nor the covariance, and at least p residuals must be data.
+  std::size_t penalties = 0;
 };
 
 struct LeastSquaresSettings {
@@ -63,10 +67,10 @@ struct LeastSquaresResult {
   // included, so the free parameters' errors are not understated by fixing the others),
   // row-major p × p, not scaled by χ²/dof.
   std::vector<double> covariance;
-  std::vector<double> residuals;  // fᵢ at the solution
+  std::vector<double> residuals;  // fᵢ at the solution (penalties included, last)
   std::vector<double> jacobian;   // row-major n × p at the solution
-  double chi2 = 0.0;
-  std::size_t dof = 0;            // n − p (bound parameters count as fitted)
+  double chi2 = 0.0;               // of the data residuals (penalties excluded)
+  std::size_t dof = 0;            // n − penalties − p (bound parameters count as fitted)
   bool converged = false;
   std::string why;                // how the solver stopped, e.g. "small step (xtol)"
   std::size_t iterations = 0;     // GSL iterations, summed over active-set passes

@@ -6,6 +6,7 @@
 //   its error     rate_err, gdot_err, gamma_dot_err, strain_rate_err
 //   stress        sigma_xy, sigma, mean_sigma, stress
 //   its error     sigma_err, sigma_xy_err, stress_err
+//   jammed flag   jammed (non-zero: the point is at rest, a constraint of the fit)
 // Metadata lines "# key: value" before the header are kept; "# phi: …" gives φ and
 // "# control: rate|stress" which quantity was imposed.
 #include <filesystem>
@@ -22,6 +23,7 @@ struct FlowCurveTable {
   std::string control;                  // "rate", "stress" or "" (not stated)
   std::vector<double> rate, sigma;      // one entry per row
   std::vector<double> rate_err, sigma_err;  // empty where the file has no such column
+  std::vector<double> jammed;               // empty where the file has no such column
   std::string rate_column, sigma_column;    // the names that were found
   Metadata metadata;                    // every "# key: value" line, in order
 };

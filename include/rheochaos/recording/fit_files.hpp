@@ -16,9 +16,11 @@ struct FlowCurveReading {
   std::optional<double> phi;     // overrides the file's "# phi:" line
   bool ignore_errors = false;    // unit weights (errors from the scatter)
   bool drop_unestimated = false; // drop points whose error is NaN (too few samples for blocks)
+  std::optional<double> jammed_below;  // points with rate ≤ this are jammed (constraints g ≤ 0)
 };
 
-// A flow-curve file (the DEM's flowcurve.csv or a CSV with sigma, gdot[, sigma_err, gdot_err]).
+// A flow-curve file (the DEM's flowcurve.csv or a CSV with sigma, gdot[, sigma_err, gdot_err]
+// [, jammed]); a point is jammed if its `jammed` column is non-zero or its rate ≤ jammed_below.
 // `dropped` (may be null) receives how many points drop_unestimated removed. Throws
 // std::invalid_argument naming the file for an unreadable or mismatched file.
 [[nodiscard]] fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const FlowCurveReading& how,
@@ -29,7 +31,8 @@ struct FlowCurveReading {
 // std::invalid_argument naming the file if it cannot be read.
 [[nodiscard]] fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step);
 
-// residuals.csv: set, phi, sigma, gdot, gdot_fit, residual — one row per point of every set.
+// residuals.csv: set, phi, sigma, gdot, gdot_fit, residual, jammed — one row per point of every
+// set; a jammed point has its fitted g(σ) as gdot_fit, residual nan and jammed 1.
 void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
                      const fit::FlowCurveFit& fit);
 

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# DEM runs of the loop DEM -> fit -> model -> DEM (issue 10; README "Fitting", data/dem_fit/).
+#
+#   scripts/dem_fit_loop.sh flowcurves OUT [BIN]   rate-controlled flow curves at several phi and N
+#   scripts/dem_fit_loop.sh stress OUT PHI N SIGMA... [BIN]
+#                                                  stress-controlled (feedback) runs at one phi
+#
+# Every run is one `dem flowcurve` directory under OUT; a directory whose summary.json says the
+# run ended is skipped, one with a checkpoint is resumed (bit for bit), so the script can be
+# stopped (SIGINT/SIGTERM, or kill -STOP/-CONT to pause) and started again at any time.
+# One thread, nice 19: the machine is shared.
+set -euo pipefail
+stage=${1:?stage: flowcurves or stress}
+out=${2:?output directory}
+mkdir -p "$out"
+
+run() {  # run DIR ARGS...: start, resume or skip one flow-curve run
+  local dir=$1; shift
+  if [[ -f $dir/summary.json ]] && grep -q '"stopped": *false' "$dir/summary.json"; then
+    echo "skip $dir (done)"; return 0
+  fi
+  local mode=()
+  if [[ -f $dir/checkpoint.h5 ]]; then mode=(--resume); fi
+  echo "$(date -u +%H:%M:%S) start $dir ${mode[*]:-}"
+  nice -n 19 "$BIN" dem flowcurve --threads 1 --output "$dir" "${mode[@]}" "$@" --json \
+    > "$dir.json.tmp" 2> "$dir.stderr" || { echo "failed $dir (see $dir.stderr)"; return 1; }
+  mv "$dir.json.tmp" "$dir.json"
+  echo "$(date -u +%H:%M:%S) done  $dir"
+}
+
+case $stage in
+flowcurves)
+  BIN=${3:-build/bin/rheochaos}
+  # Rates from the Bagnold branch (sigma ~ rate^2 at small phi) to the plastic one (sigma ~
+  # rate^(1/2)), scanned upwards, each continuing the last; strain 4 per rate, 1 discarded.
+  rates=(0.0001 0.0002 0.0005 0.001 0.002 0.005 0.01 0.02 0.05 0.1 0.2)
+  common=(--seed 1 --dt 0.05 --strain 4 --transient 1 --rates "${rates[@]}")
+  for phi in 0.78 0.79 0.80 0.81 0.82; do
+    run "$out/phi${phi}_N1000" --particles 1000 --phi "$phi" "${common[@]}"
+  done
+  for phi in 0.80 0.81; do
+    run "$out/phi${phi}_N4000" --particles 4000 --phi "$phi" "${common[@]}"
+  done
+  ;;
+stress)
+  phi=${3:?phi}; n=${4:?particles}; shift 4
+  sigmas=(); BIN=build/bin/rheochaos
+  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else sigmas+=("$s"); fi; done
+  # Rate feedback (d rate/dt = (sigma - sigma_xy)/2), 2000 time units per stress, second half
+  # averaged; a point whose rate falls to ~0 is on the jammed side.
+  run "$out/stress_phi${phi}_N${n}" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 \
+    --sigmas "${sigmas[@]}" --feedback-time 2 --time-per-point 2000 --initial-rate 0.001
+  ;;
+*) echo "unknown stage '$stage'" >&2; exit 2 ;;
+esac

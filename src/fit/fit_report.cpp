@@ -36,6 +36,14 @@ std::string report_text(const FlowCurveFit& fit, const PowerLawFit* law, const s
     t += line;
   }
   t += "  b = " + plus_minus(fit.b) + ", c = " + plus_minus(fit.c) + ", sigma_c = b/6c = " + plus_minus(fit.sigma_c) + "\n";
+  if (!fit.constraints.empty()) {
+    t += "  jammed points (constraints g(sigma) <= 0, tolerance " + number(fit.constraint_tolerance, 3) + "): " +
+         std::to_string(fit.constraints.size()) + ", active " + std::to_string(fit.active_constraints) + "\n";
+    for (const auto& k : fit.constraints) {
+      t += "    phi " + number(fit.phi[k.set]) + ", sigma " + number(k.sigma) + ": g = " + number(k.g, 3) +
+           (k.active ? " (active)" : "") + "\n";
+    }
+  }
   if (law) {
     t += "a(phi) = K (phi_eta - phi)^beta: phi_eta = " + plus_minus(law->phi_eta) + ", beta = " + plus_minus(law->beta) +
          ", K = " + plus_minus(law->amplitude) + ", chi2/dof = " + number(law->chi2_dof, 4) + "\n";

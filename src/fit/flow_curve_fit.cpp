@@ -85,14 +85,15 @@ struct Objective {
   }
 
   // Penalty of a jammed point, h(g/τ) (see the header), and its gradient.
-  double penalty(std::span<const double> x, const Point& p, double tau, std::array<double, 3>* gradient) const {
+  double penalty(std::span<const double> x, const Point& p, double tau, double weight,
+                 std::array<double, 3>* gradient) const {
     const double u = curve(x, p).strain_rate(p.sigma) / tau;
     const double h = u <= 0.0 ? 0.0 : (u < 1.0 ? 0.5 * u * u : u - 0.5);
     const double dh = u <= 0.0 ? 0.0 : std::min(u, 1.0);
     if (gradient) {
-      for (std::size_t k = 0; k < 3; ++k) (*gradient)[k] = dh * p.value[k] / tau;
+      for (std::size_t k = 0; k < 3; ++k) (*gradient)[k] = weight * dh * p.value[k] / tau;
     }
-    return h;
+    return weight * h;
   }
 };
 
@@ -151,7 +152,9 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
   const std::vector<Point> points = flatten(data, false);
   const std::vector<Point> jammed = flatten(data, true);
   if (points.size() < p) {
-    throw std::invalid_argument("flow-curve fit: " + std::to_string(points.size()) + " flowing points for " +
+    throw std::invalid_argument("flow-curve fit: " + std::to_string(points.size()) + " points" +
+                                (jammed.empty() ? "" : " (flowing; the " + std::to_string(jammed.size()) +
+                                                           " jammed ones are constraints, not data)") + " for " +
                                 std::to_string(p) + " parameters (a per data set, b, c): need at least " +
                                 std::to_string(p));
   }
@@ -170,9 +173,10 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
     if (!(tau > 0.0)) throw std::invalid_argument("flow-curve fit: the flowing points' median rate is 0: give a constraint tolerance");
   }
   const std::size_t n = points.size();
+  double weight = 1.0;
   problem.residual = [&](std::span<const double> x, std::span<double> f) {
     for (std::size_t i = 0; i < n; ++i) f[i] = objective.residual(x, points[i], nullptr);
-    for (std::size_t i = 0; i < jammed.size(); ++i) f[n + i] = objective.penalty(x, jammed[i], tau, nullptr);
+    for (std::size_t i = 0; i < jammed.size(); ++i) f[n + i] = objective.penalty(x, jammed[i], tau, weight, nullptr);
   };
   problem.jacobian = [&](std::span<const double> x, JacobianView jacobian) {
     for (std::size_t i = 0; i < n + jammed.size(); ++i) {
@@ -182,14 +186,28 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
       if (i < n) {
         (void)objective.residual(x, pt, &gradient);
       } else {
-        (void)objective.penalty(x, pt, tau, &gradient);
+        (void)objective.penalty(x, pt, tau, weight, &gradient);
       }
       const auto idx = indices(pt, sets);
       for (std::size_t k = 0; k < 3; ++k) jacobian(i, idx[k]) = gradient[k];
     }
   };
 
-  const LeastSquaresResult solution = solve_least_squares(problem, linear_start(points, sets), settings.solver);
+  // Penalty continuation: re-solve from the last solution with the weight ×10 until every
+  // constraint holds to 1 % of τ (at most weight 10⁶).
+  LeastSquaresResult solution = solve_least_squares(problem, linear_start(points, sets), settings.solver);
+  const auto worst_violation = [&] {
+    double worst = -std::numeric_limits<double>::infinity();
+    for (const Point& pt : jammed) worst = std::max(worst, objective.curve(solution.x, pt).strain_rate(pt.sigma));
+    return worst;
+  };
+  std::size_t iterations = solution.iterations;
+  while (!jammed.empty() && worst_violation() > 0.01 * tau && weight < 1e6) {
+    weight *= 10.0;
+    solution = solve_least_squares(problem, solution.x, settings.solver);
+    iterations += solution.iterations;
+  }
+  solution.iterations = iterations;
   if (!solution.undetermined.empty()) {
     throw std::invalid_argument("flow-curve fit: the data do not determine " + solution.undetermined +
                                 " (its column of the Jacobian is degenerate: too few distinct stresses, or "

@@ -47,6 +47,12 @@ nlohmann::json to_json(const fit::FlowCurveFit& fit, const fit::PowerLawFit* law
   j["why"] = fit.why;
   j["iterations"] = fit.iterations;
   j["parameter_names"] = fit.parameter_names;
+  j["constraints"] = nlohmann::json::array();  // the jammed points: g(sigma) <= 0
+  for (const auto& k : fit.constraints) {
+    j["constraints"].push_back({{"set", k.set}, {"sigma", k.sigma}, {"g", k.g}, {"active", k.active}});
+  }
+  j["active_constraints"] = fit.active_constraints;
+  j["constraint_tolerance"] = fit.constraint_tolerance;
   const std::size_t p = fit.parameter_names.size();
   j["correlation"] = nlohmann::json::array();
   for (std::size_t i = 0; i < p; ++i) {

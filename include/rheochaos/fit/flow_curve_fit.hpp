@@ -13,12 +13,14 @@
 // error); with errors it is not, and χ²/dof measures the fit's quality.
 //
 // Jammed points (FlowCurveData::jammed: at rest at σ > 0) are constraints g(σⱼ) ≤ 0, not zeros:
-// each adds the one-sided penalty residual pⱼ = h(g(σⱼ)/τ), a smooth hinge with h(u) = 0 for
+// each adds the one-sided penalty residual pⱼ = W h(g(σⱼ)/τ), a smooth hinge with h(u) = 0 for
 // u ≤ 0 (no cost while the constraint holds), u²/2 for 0 < u < 1 and u − ½ beyond (h and h′
 // continuous, so the Jacobian is). τ is the constraint tolerance (settings; by default 10⁻³ of
-// the median |γ̇| of the flowing points): a violation by τ costs ¼ in the objective, as much as
-// a data point ½σ off, so at the solution an active constraint is violated by a small fraction
-// of τ (the fit reports g at every constraint). Penalties are not data: χ² sums the flowing
+// the median |γ̇| of the flowing points). The weight starts at W = 1 (a violation by τ costs
+// W²/4 in χ², as much as a data point ½σ off) and, while a constraint is violated by more than
+// τ/100 at the solution (data that pull hard against it), grows ×10 and the fit is re-solved
+// from there (penalty continuation, W ≤ 10⁶): an active constraint ends violated by at most
+// ~τ/100 (the fit reports g at every constraint). Penalties are not data: χ² sums the flowing
 // points only; an active constraint (g(σⱼ) > 0 at the solution, the penalty engaged) counts as
 // an equation, dof = points − parameters + active constraints. Like a bound, a constraint does
 // not enter the covariance (that of the data's Jacobian): the interval of a parameter pressed

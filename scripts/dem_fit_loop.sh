@@ -4,6 +4,8 @@
 #   scripts/dem_fit_loop.sh flowcurves OUT [BIN]   rate-controlled flow curves at several phi and N
 #   scripts/dem_fit_loop.sh stress OUT PHI N SIGMA... [BIN]
 #                                                  stress-controlled (feedback) runs at one phi
+#   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
+#                                                  the stress scans at phi 0.79, 0.80, 0.8005, 0.81
 #
 # Every run is one `dem flowcurve` directory under OUT; a directory whose summary.json says the
 # run ended is skipped, one with a checkpoint is resumed (bit for bit), so the script can be
@@ -35,7 +37,7 @@ flowcurves)
   # rate^(1/2)), scanned upwards, each continuing the last; strain 4 per rate, 1 discarded.
   rates=(0.0001 0.0002 0.0005 0.001 0.002 0.005 0.01 0.02 0.05 0.1 0.2)
   common=(--seed 1 --dt 0.05 --strain 4 --transient 1 --rates "${rates[@]}")
-  for phi in 0.78 0.79 0.80 0.81 0.82; do
+  for phi in 0.78 0.79 0.80 0.805 0.81 0.82; do
     run "$out/phi${phi}_N1000" --particles 1000 --phi "$phi" "${common[@]}"
   done
   for phi in 0.80 0.81; do
@@ -50,6 +52,14 @@ stress)
   # averaged; a point whose rate falls to ~0 is on the jammed side.
   run "$out/stress_phi${phi}_N${n}" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 \
     --sigmas "${sigmas[@]}" --feedback-time 2 --time-per-point 2000 --initial-rate 0.001
+  ;;
+all)
+  bin=${3:-build/bin/rheochaos}
+  "$0" flowcurves "$out" "$bin"
+  for phi in 0.79 0.80 0.81; do
+    "$0" stress "$out" "$phi" 1000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
+  done
+  "$0" stress "$out" 0.8005 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;
 esac

@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "rheochaos/fit/step_response.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
@@ -130,6 +132,36 @@ TEST(CliFit, OneFileGivesAConstantLawAndPlainCsvColumnsAreRead) {
   EXPECT_EQ(j.count("phi_c"), 0u);  // no law from one packing
   const auto curve = run_json("flowcurve --phi 0.5 --points 3 --config " + (dir / "fit" / "model.toml").string());
   EXPECT_EQ(curve.at("a").get<double>(), j["a_model"][0].get<double>());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFit, JammedPointsFromAColumnOrByRateAreConstraints) {
+  // An s-shaped curve (a = 0.3, b = c = 1: g < 0 for σ in about (0.116, 0.619)) with three
+  // points at rest inside the window: flagged by a `jammed` column, or found by --jammed-below.
+  const auto dir = temp_dir("fitjam");
+  const FlowCurve fc{0.3, 1.0, 1.0};
+  for (const bool column : {true, false}) {
+    const auto file = dir / (column ? "column.csv" : "rate.csv");
+    std::ofstream out(file);
+    out.precision(17);
+    out << "sigma,gdot,gdot_err" << (column ? ",jammed" : "") << "\n";
+    for (double sigma : {0.01, 0.02, 0.04, 0.07, 0.2, 0.35, 0.5, 0.8, 1.1, 1.5, 2.0}) {
+      const bool jammed = fc.strain_rate(sigma) < 0.0;
+      out << sigma << "," << (jammed ? 0.0 : fc.strain_rate(sigma)) << "," << (jammed ? 0.0 : 0.02 * fc.strain_rate(sigma))
+          << (column ? (jammed ? ",1" : ",0") : "") << "\n";
+    }
+    out.close();
+    const auto j = run_json("fit flowcurve " + file.string() + " --phi 0.81" + (column ? "" : " --jammed-below 1e-9") +
+                            " --output " + (dir / file.stem()).string());
+    EXPECT_EQ(j.at("points"), 8);
+    ASSERT_EQ(j.at("constraints").size(), 3u);
+    EXPECT_EQ(j.at("active_constraints"), 0);
+    EXPECT_NEAR(j["a"][0].get<double>(), 0.3, 1e-6);
+    for (const auto& k : j.at("constraints")) EXPECT_LT(k.at("g").get<double>(), 0.0);
+    std::ifstream residuals(dir / file.stem() / "residuals.csv");
+    std::string text((std::istreambuf_iterator<char>(residuals)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("residual,jammed"), std::string::npos);
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -4,6 +4,10 @@
 #   scripts/dem_fit_loop.sh flowcurves OUT [BIN]   rate-controlled flow curves at several phi and N
 #   scripts/dem_fit_loop.sh stress OUT PHI N SIGMA... [BIN]
 #                                                  stress-controlled (feedback) runs at one phi
+#   scripts/dem_fit_loop.sh single OUT PHI N SIGMA... [BIN]
+#                                                  one fresh stress-controlled run per SIGMA
+#                                                  (no history from a scan), 4000 time units
+#   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of data/dem_fit from DIR/runs
 #   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
 #                                                  the stress scans at phi 0.79, 0.80, 0.8005, 0.81
 #
@@ -53,6 +57,40 @@ stress)
   run "$out/stress_phi${phi}_N${n}" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 \
     --sigmas "${sigmas[@]}" --feedback-time 2 --time-per-point 2000 --initial-rate 0.001
   ;;
+single)
+  phi=${3:?phi}; n=${4:?particles}; shift 4
+  sigmas=(); BIN=build/bin/rheochaos
+  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else sigmas+=("$s"); fi; done
+  for s in "${sigmas[@]}"; do
+    run "$out/single_phi${phi}_N${n}_sigma$s" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 \
+      --sigmas "$s" --feedback-time 2 --time-per-point 4000 --initial-rate 0.001
+  done
+  ;;
+fit)
+  BIN=${3:-build/bin/rheochaos}
+  R=$out/runs
+  rho=1.386  # DEM mass density phi/(pi <r^2>) at phi = 0.80 (unit masses, <r^2> = 0.18375)
+  # A: the rate scans (N = 1000) alone -- the loop's prediction uses no stress-controlled data.
+  files=(); for phi in 0.78 0.79 0.80 0.805 0.81 0.82; do
+    [[ -f $R/phi${phi}_N1000/flowcurve.csv ]] && files+=("$R/phi${phi}_N1000/flowcurve.csv"); done
+  mkdir -p "$out/fit_rate" "$out/fit_constrained"
+  "$BIN" fit flowcurve "${files[@]}" --density $rho --output "$out/fit_rate" > "$out/fit_rate/fit.txt" || true
+  # B: rate and stress scans of each phi in one file; stress points at rest (rate <= 1e-5, a
+  # tenth of the smallest imposed rate) are constraints g(sigma) <= 0.
+  mkdir -p "$out/merged"; files=()
+  for phi in 0.78 0.79 0.80 0.805 0.81 0.82; do
+    ins=("$R/phi${phi}_N1000/flowcurve.csv")
+    [[ -f $R/stress_phi${phi}_N1000/flowcurve.csv ]] && ins+=("$R/stress_phi${phi}_N1000/flowcurve.csv")
+    [[ -f ${ins[0]} ]] || continue
+    "$(dirname "$0")/dem_fit_merge.py" "$out/merged/phi$phi.csv" "${ins[@]}"; files+=("$out/merged/phi$phi.csv")
+  done
+  "$BIN" fit flowcurve "${files[@]}" --jammed-below 1e-5 --density $rho --output "$out/fit_constrained" \
+    > "$out/fit_constrained/fit.txt" || true
+  for f in fit_rate fit_constrained; do
+    "$(dirname "$0")/dem_fit_windows.py" "$out/$f" --rheochaos "$BIN" > "$out/$f/windows.txt"
+  done
+  "$(dirname "$0")/plot_dem_fit.py" "$out"
+  ;;
 all)
   bin=${3:-build/bin/rheochaos}
   "$0" flowcurves "$out" "$bin"
@@ -60,6 +98,8 @@ all)
     "$0" stress "$out" "$phi" 1000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
   done
   "$0" stress "$out" 0.8005 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" single "$out" 0.8005 1000 0.0001 0.0004 0.001 0.003 "$bin"
+  "$0" fit "$out" "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;
 esac

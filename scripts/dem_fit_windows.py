@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """The fitted model's prediction for stress-controlled runs (data/dem_fit, README "Fitting").
 
-    scripts/dem_fit_windows.py data/dem_fit [--rheochaos build/bin/rheochaos] [--phi 0.79 0.80 ...]
+    scripts/dem_fit_windows.py FITDIR [--rheochaos build/bin/rheochaos] [--phi 0.79 0.80 ...]
 
-Reads DIR/fit/fit.json and DIR/fit/model.toml (rheochaos fit flowcurve --output DIR/fit) and,
+Reads FITDIR/fit.json and FITDIR/model.toml (rheochaos fit flowcurve --output FITDIR) and,
 for every phi, asks `rheochaos flowcurve --json` for the unstable, jammed and time-dependent
 stress intervals of the model: once with the fitted a(phi) power law (model.toml, the model a
 user would run; intervals converted back to data units with the fit's stress unit b/c) and, for
 the packings that were fitted, once with that packing's own fitted a (data units directly).
-Writes DIR/windows.json ({phi: {"time_dependent": [lo, hi] | null, "jammed": ..., "unstable":
+Writes FITDIR/windows.json ({phi: {"time_dependent": [lo, hi] | null, "jammed": ..., "unstable":
 ..., "a_model": ..., "per_phi": {...}}}) and prints a table.
 """
 import argparse
@@ -30,12 +30,12 @@ def main():
     p.add_argument("--phi", type=float, nargs="*", default=[0.79, 0.80, 0.8005, 0.805, 0.81])
     args = p.parse_args()
     root = Path(args.dir)
-    fit = json.loads((root / "fit" / "fit.json").read_text())
+    fit = json.loads((root / "fit.json").read_text())
     b, c = fit["b"], fit["c"]
     stress_unit = fit["stress_unit"]
     result = {}
     for phi in args.phi:
-        j, law = intervals(args.rheochaos, ["--config", str(root / "fit" / "model.toml"), "--phi", str(phi),
+        j, law = intervals(args.rheochaos, ["--config", str(root / "model.toml"), "--phi", str(phi),
                                             "--sigma-min", "1e-5", "--sigma-max", "30"])
         entry = {k: None if v is None else [x * stress_unit for x in v] for k, v in law.items()}
         entry["a_model"] = j["a"]

@@ -3,11 +3,12 @@
 
     scripts/plot_dem_fit.py data/dem_fit
 
-Reads DIR/fit/fit.json (rheochaos fit flowcurve --output DIR/fit), DIR/runs/*/flowcurve.csv
-(rate scans phi*_N*, stress scans stress_phi*_N*) and DIR/windows.json (scripts/dem_fit_windows.py)
-and writes DIR/flow_curves.png (data and fitted model), DIR/a_of_phi.png (per-phi a with the
-power law) and DIR/stress_runs.png (relative rate fluctuation of the stress-controlled runs with
-the model's predicted windows).
+Reads the two fits DIR/fit_rate (rate scans only) and DIR/fit_constrained (rate and stress
+scans, jammed points as constraints) — fit.json and windows.json (scripts/dem_fit_windows.py) of
+each — and DIR/runs/*/flowcurve.csv (rate scans phi*_N*, stress scans stress_phi*_N*, single
+stress runs single_phi*), and writes DIR/flow_curves.png (data and both fitted models),
+DIR/a_of_phi.png (per-phi a with the power laws) and DIR/stress_runs.png (mean rate and its
+relative fluctuation in the stress-controlled runs, with both models' predicted windows).
 """
 import csv
 import json
@@ -26,77 +27,105 @@ def read_csv(path):
     return list(csv.DictReader(rows))
 
 
+def phi_of(path):
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# phi:"):
+                return float(line.split(":", 1)[1])
+    return None
+
+
+def runs_at(root, pattern, phi):
+    return [r for r in sorted((root / "runs").glob(pattern)) if phi_of(r) is not None and abs(phi_of(r) - phi) < 1e-9]
+
+
 def col(rows, name):
     return np.array([float(r[name]) for r in rows])
 
 
+FITS = (("fit_rate", "rate scans only", "-"), ("fit_constrained", "with stress scans, jammed = constraints", "--"))
+
+
 def main(root):
     root = Path(root)
-    fit = json.loads((root / "fit" / "fit.json").read_text())
-    b, c = fit["b"], fit["c"]
-    colors = plt.cm.viridis(np.linspace(0, 0.9, len(fit["phi"])))
+    fits = {name: json.loads((root / name / "fit.json").read_text()) for name, _, _ in FITS}
+    phis = sorted({p for f in fits.values() for p in f["phi"]})
+    colors = dict(zip(phis, plt.cm.viridis(np.linspace(0, 0.9, len(phis)))))
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    fig, ax = plt.subplots(figsize=(7.0, 5.2))
     sigma = np.logspace(-7, -0.5, 4000)
-    for phi, a, color in zip(fit["phi"], fit["a"], colors):
-        for run in sorted((root / "runs").glob(f"phi{phi:g}_N*/flowcurve.csv")):
+    for phi in phis:
+        color = colors[phi]
+        for run in runs_at(root, "phi*_N*/flowcurve.csv", phi):
             rows = read_csv(run)
             n = run.parent.name.split("_N")[1]
             ax.errorbar(col(rows, "rate"), col(rows, "sigma_xy"), yerr=col(rows, "sigma_err"), fmt="o" if n == "1000" else "s",
-                        ms=4, color=color, mfc=color if n == "1000" else "none", label=f"DEM phi={phi:g} N={n}")
-        g = a * np.sqrt(sigma) - b * sigma + c * sigma**2
-        flowing = g > 0
-        ax.plot(np.where(flowing, g, np.nan), sigma, "-", color=color, lw=1)
-    for run in sorted((root / "runs").glob("stress_phi*/flowcurve.csv")):
-        rows = read_csv(run)
-        rate = col(rows, "rate")
-        ax.plot(np.clip(rate, 1e-6, None), col(rows, "sigma_imposed"), "x", color="k", ms=5)
+                        ms=4, color=color, mfc=color if n == "1000" else "none", label=f"rate control phi={phi:g} N={n}")
+        for run in runs_at(root, "stress_phi*_N*/flowcurve.csv", phi):
+            rows = read_csv(run)
+            ax.plot(np.clip(col(rows, "rate"), 2e-6, None), col(rows, "sigma_imposed"), "x", color=color, ms=6)
+        for name, _, style in FITS:
+            f = fits[name]
+            if phi in f["phi"]:
+                a = f["a"][f["phi"].index(phi)]
+                g = a * np.sqrt(sigma) - f["b"] * sigma + f["c"] * sigma**2
+                ax.plot(np.where(g > 0, g, np.nan), sigma, style, color=color, lw=1)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    ax.set_xlim(5e-6, 0.5)
+    ax.set_xlim(1.5e-6, 0.5)
     ax.set_ylim(1e-6, 0.1)
-    ax.set_xlabel("strain rate")
-    ax.set_ylabel("shear stress sigma_xy")
-    ax.set_title(f"DEM flow curves and the fit (b = {b:.3g}, c = {c:.3g}); x: stress control")
+    ax.set_xlabel("strain rate (x at 2e-6: stress control, at rest)")
+    ax.set_ylabel("shear stress")
+    ax.set_title("DEM flow curves (N = 1000 filled, 4000 open; x: stress control)\n"
+                 "fits: solid rate scans only, dashed with stress scans (jammed = constraints)", fontsize=8)
     ax.legend(fontsize=6, ncol=2)
     fig.tight_layout()
     fig.savefig(root / "flow_curves.png", dpi=120)
 
-    fig, ax = plt.subplots(figsize=(5.2, 3.8))
-    phi = np.array(fit["phi"])
-    ax.errorbar(phi, fit["a"], yerr=fit["a_err"], fmt="o", color="C0", label="per-phi a (joint fit)")
-    if "phi_eta" in fit and fit["phi_eta"] is not None:
-        grid = np.linspace(phi.min() - 0.002, fit["phi_eta"], 200)
-        ax.plot(grid, fit["law_K"] * (fit["phi_eta"] - grid) ** fit["beta"], "-", color="C1", label="power law")
-        ax.axvline(fit["phi_c"], color="C3", ls="--", lw=1, label=f"phi_c = {fit['phi_c']:.4f}")
-        ax.axhline(fit["a_c"], color="C3", ls=":", lw=1, label="a_c = 4b/3 (b/6c)^1/2")
-    ax.set_xlabel("phi")
+    fig, ax = plt.subplots(figsize=(5.6, 4.0))
+    for k, (name, label, style) in enumerate(FITS):
+        f = fits[name]
+        phi = np.array(f["phi"])
+        ax.errorbar(phi + 0.0003 * k, f["a"], yerr=f["a_err"], fmt="o", color=f"C{k}", label=f"a per phi, {label}")
+        if f.get("phi_eta") is not None:
+            grid = np.linspace(phi.min() - 0.002, f["phi_eta"], 200)
+            ax.plot(grid, f["law_K"] * (f["phi_eta"] - grid) ** f["beta"], style, color=f"C{k}")
+            ax.axvline(f["phi_c"], color=f"C{k}", ls=":", lw=1)
+            ax.axhline(f["a_c"], color=f"C{k}", ls=":", lw=0.7)
+    ax.set_xlabel("phi (dotted: phi_c, a_c of each fit)")
     ax.set_ylabel("a (data units)")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(root / "a_of_phi.png", dpi=120)
 
-    windows_file = root / "windows.json"
     runs = sorted((root / "runs").glob("stress_phi*/flowcurve.csv"))
     if runs:
-        windows = json.loads(windows_file.read_text()) if windows_file.exists() else {}
-        fig, axes = plt.subplots(len(runs), 1, figsize=(6.0, 2.0 * len(runs)), sharex=True, squeeze=False)
+        windows = {name: json.loads((root / name / "windows.json").read_text()) for name, _, _ in FITS
+                   if (root / name / "windows.json").exists()}
+        fig, axes = plt.subplots(len(runs), 1, figsize=(6.4, 2.3 * len(runs)), sharex=True, squeeze=False)
         for ax, run in zip(axes[:, 0], runs):
+            phi_run = run.parent.name.split("_phi")[1].split("_N")[0]
             rows = read_csv(run)
             s, rate, std = col(rows, "sigma_imposed"), col(rows, "rate"), col(rows, "std_gdot")
-            name = run.parent.name
-            phi_run = name.split("_phi")[1].split("_N")[0]
-            ax.plot(s, std / np.maximum(np.abs(rate), 1e-12), "o-", ms=4, label="std/mean of the rate")
-            ax.plot(s, np.abs(rate) / 1e-3, "s", ms=3, mfc="none", label="|mean rate| / 1e-3")
-            w = windows.get(phi_run, {})
-            for key, color in (("time_dependent", "C3"), ("jammed", "C7")):
-                if w.get(key):
-                    ax.axvspan(*w[key], color=color, alpha=0.25, label=f"model: {key}")
+            ax.plot(s, np.clip(np.abs(rate), 1e-8, None), "o-", ms=4, color="k", label="|mean rate| (scan)")
+            ax.plot(s, np.clip(std, 1e-8, None), "v:", ms=4, color="0.4", label="std of the rate (scan)")
+            for single in sorted((root / "runs").glob(f"single_phi{phi_run}_N*/flowcurve.csv")):
+                r = read_csv(single)
+                ax.plot(col(r, "sigma_imposed"), np.clip(np.abs(col(r, "rate")), 1e-8, None), "D", ms=6, mfc="none",
+                        color="C2", label="fresh run" if single == sorted((root / "runs").glob(f"single_phi{phi_run}_N*/flowcurve.csv"))[0] else None)
+            for k, (name, label, _) in enumerate(FITS):
+                w = windows.get(name, {}).get(phi_run) or windows.get(name, {}).get(f"{float(phi_run):g}") or {}
+                for key, color in (("time_dependent", "C3"), ("jammed", "C0")):
+                    if w.get(key):
+                        lo, hi = w[key]
+                        ax.axvspan(max(lo, 1e-5), hi, ymin=0.5 * k, ymax=0.5 * (k + 1), color=color, alpha=0.25,
+                                   label=f"{key} ({'A' if k == 0 else 'B'})")
             ax.set_xscale("log")
             ax.set_yscale("log")
+            ax.set_ylim(1e-8, 0.05)
             ax.set_ylabel(f"phi {phi_run}")
-            ax.legend(fontsize=6)
-        axes[-1, 0].set_xlabel("imposed stress")
+            ax.legend(fontsize=5, loc="upper left", ncol=2)
+        axes[-1, 0].set_xlabel("imposed stress (bands: lower half fit A = rate scans only, upper half fit B)")
         fig.tight_layout()
         fig.savefig(root / "stress_runs.png", dpi=120)
 

@@ -36,7 +36,7 @@ struct CurveInput {
 
 fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated, std::size_t& dropped) {
   if (in.file) {  // as the CLI reads it
-    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated, std::nullopt}, &dropped);
+    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated}, &dropped);
   }
   if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
   fit::FlowCurveData d;

@@ -13,9 +13,9 @@
 namespace rheochaos::fit {
 
 struct FlowCurveStudySettings {
-  FlowCurveFitSettings fit;
   bool fit_law = true;             // the a(φ) law, for three or more data sets
   std::optional<double> density;   // of the data, > 0, for the length unit
+  FlowCurveFitSettings fit{};      // the flow-curve fit's (solver, constraint tolerance)
 };
 
 struct FlowCurveStudy {

@@ -16,7 +16,7 @@ struct FlowCurveReading {
   std::optional<double> phi;     // overrides the file's "# phi:" line
   bool ignore_errors = false;    // unit weights (errors from the scatter)
   bool drop_unestimated = false; // drop points whose error is NaN (too few samples for blocks)
-  std::optional<double> jammed_below;  // points with rate ≤ this are jammed (constraints g ≤ 0)
+  std::optional<double> jammed_below{};  // points with rate ≤ this are jammed (constraints g ≤ 0)
 };
 
 // A flow-curve file (the DEM's flowcurve.csv or a CSV with sigma, gdot[, sigma_err, gdot_err]

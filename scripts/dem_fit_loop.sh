@@ -9,7 +9,9 @@
 #                                                  (no history from a scan), 4000 time units
 #   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of data/dem_fit from DIR/runs
 #   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
-#                                                  the stress scans at phi 0.79, 0.80, 0.8005, 0.81
+#                                                  the stress scans at phi 0.79, 0.80, 0.8005,
+#                                                  0.805, 0.81, fresh stress runs at 0.8005, a
+#                                                  stress scan at N = 4000, phi 0.80, the fits
 #
 # Every run is one `dem flowcurve` directory under OUT; a directory whose summary.json says the
 # run ended is skipped, one with a checkpoint is resumed (bit for bit), so the script can be
@@ -80,7 +82,8 @@ fit)
   mkdir -p "$out/merged"; files=()
   for phi in 0.78 0.79 0.80 0.805 0.81 0.82; do
     ins=("$R/phi${phi}_N1000/flowcurve.csv")
-    [[ -f $R/stress_phi${phi}_N1000/flowcurve.csv ]] && ins+=("$R/stress_phi${phi}_N1000/flowcurve.csv")
+    # the stress scans at 0.8005 and 0.805 stay out of the fits: they test the predictions
+    [[ $phi == 0.79 || $phi == 0.80 || $phi == 0.81 ]] && ins+=("$R/stress_phi${phi}_N1000/flowcurve.csv")
     [[ -f ${ins[0]} ]] || continue
     "$(dirname "$0")/dem_fit_merge.py" "$out/merged/phi$phi.csv" "${ins[@]}"; files+=("$out/merged/phi$phi.csv")
   done
@@ -98,7 +101,9 @@ all)
     "$0" stress "$out" "$phi" 1000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
   done
   "$0" stress "$out" 0.8005 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" stress "$out" 0.805 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
   "$0" single "$out" 0.8005 1000 0.0001 0.0004 0.001 0.003 "$bin"
+  "$0" stress "$out" 0.80 4000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
   "$0" fit "$out" "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;

@@ -123,7 +123,7 @@ def main(root):
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_ylim(1e-8, 0.05)
-            ax.set_ylabel(f"phi {phi_run}")
+            ax.set_ylabel(f"phi {phi_run}, N {run.parent.name.split('_N')[1]}", fontsize=8)
             ax.legend(fontsize=5, loc="upper left", ncol=2)
         axes[-1, 0].set_xlabel("imposed stress (bands: lower half fit A = rate scans only, upper half fit B)")
         fig.tight_layout()

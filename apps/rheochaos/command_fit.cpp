@@ -103,7 +103,7 @@ void register_fit(CLI::App& app, Registry& registry) {
       ->check(Finite);
   sub->add_flag("--ignore-errors", o->ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
   sub->add_flag("--drop-unestimated", o->drop_unestimated, "Drop points whose error is nan (too few samples)");
-  sub->add_flag("!--no-law", o->study.fit_law, "Do not fit the a(phi) power law (done for 3 or more files)");
+  sub->add_flag_callback("--no-law", [o] { o->study.fit_law = false; }, "Do not fit the a(phi) power law (done for 3 or more files)");
   sub->add_option("--density", o->study.density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units")
       ->check(Finite);
   sub->add_option("--jammed-below", o->jammed_below, "Points with rate <= this are jammed: constraints g(sigma) <= 0")

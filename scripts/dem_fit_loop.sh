@@ -7,6 +7,9 @@
 #   scripts/dem_fit_loop.sh single OUT PHI N SIGMA... [BIN]
 #                                                  one fresh stress-controlled run per SIGMA
 #                                                  (no history from a scan), 4000 time units
+#   scripts/dem_fit_loop.sh series OUT PHI N T_END SIGMA... [BIN]
+#                                                  long stress-controlled runs (dem stress, rate
+#                                                  feedback) with their time series
 #   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of data/dem_fit from DIR/runs
 #   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
 #                                                  the stress scans at phi 0.79, 0.80, 0.8005,
@@ -68,6 +71,21 @@ single)
       --sigmas "$s" --feedback-time 2 --time-per-point 4000 --initial-rate 0.001
   done
   ;;
+series)
+  phi=${3:?phi}; n=${4:?particles}; t_end=${5:?t_end}; shift 5
+  sigmas=(); BIN=build/bin/rheochaos
+  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else sigmas+=("$s"); fi; done
+  for s in "${sigmas[@]}"; do
+    dir="$out/series_phi${phi}_N${n}_sigma$s"
+    if [[ -f $dir/summary.json ]] && grep -q '"stopped": *false' "$dir/summary.json"; then echo "skip $dir (done)"; continue; fi
+    mode=(); [[ -f $dir/checkpoint.h5 ]] && mode=(--resume)
+    echo "$(date -u +%H:%M:%S) start $dir ${mode[*]:-}"
+    nice -n 19 "$BIN" dem stress --threads 1 --output "$dir" "${mode[@]}" --particles "$n" --phi "$phi" --seed 1 \
+      --dt 0.05 --sigma "$s" --feedback-time 2 --initial-rate 0.001 --t-end "$t_end" --checkpoint-time 2000 \
+      --sample-every 100 --json > "$dir.json" 2> "$dir.stderr" || { echo "failed $dir"; exit 1; }
+    echo "$(date -u +%H:%M:%S) done  $dir"
+  done
+  ;;
 fit)
   BIN=${3:-build/bin/rheochaos}
   R=$out/runs
@@ -104,6 +122,8 @@ all)
   "$0" stress "$out" 0.805 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
   "$0" single "$out" 0.8005 1000 0.0001 0.0004 0.001 0.003 "$bin"
   "$0" stress "$out" 0.80 4000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
+  "$0" stress "$out" 0.805 4000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" series "$out" 0.805 1000 20000 0.00002 0.00008 0.005 "$bin"
   "$0" fit "$out" "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;

@@ -98,7 +98,8 @@ def main(root):
     fig.tight_layout()
     fig.savefig(root / "a_of_phi.png", dpi=120)
 
-    runs = sorted((root / "runs").glob("stress_phi*/flowcurve.csv"))
+    runs = sorted((root / "runs").glob("stress_phi*/flowcurve.csv"),
+                  key=lambda r: (phi_of(r), int(r.parent.name.split("_N")[1])))
     if runs:
         windows = {name: json.loads((root / name / "windows.json").read_text()) for name, _, _ in FITS
                    if (root / name / "windows.json").exists()}
@@ -115,17 +116,21 @@ def main(root):
                         color="C2", label="fresh run" if single == sorted((root / "runs").glob(f"single_phi{phi_run}_N*/flowcurve.csv"))[0] else None)
             for k, (name, label, _) in enumerate(FITS):
                 w = windows.get(name, {}).get(phi_run) or windows.get(name, {}).get(f"{float(phi_run):g}") or {}
+                w = w.get("per_phi", w)  # the packing's own (or interpolated) a; else the law's
                 for key, color in (("time_dependent", "C3"), ("jammed", "C0")):
-                    if w.get(key):
+                    if w.get(key) and w[key][1] > 3e-5:
                         lo, hi = w[key]
-                        ax.axvspan(max(lo, 1e-5), hi, ymin=0.5 * k, ymax=0.5 * (k + 1), color=color, alpha=0.25,
+                        ax.axvspan(max(lo, 3e-5), hi, ymin=0.5 * k, ymax=0.5 * (k + 1), color=color, alpha=0.25,
                                    label=f"{key} ({'A' if k == 0 else 'B'})")
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_ylim(1e-8, 0.05)
+            ax.set_xlim(3e-5, 1.5e-2)
             ax.set_ylabel(f"phi {phi_run}, N {run.parent.name.split('_N')[1]}", fontsize=8)
             ax.legend(fontsize=5, loc="upper left", ncol=2)
-        axes[-1, 0].set_xlabel("imposed stress (bands: lower half fit A = rate scans only, upper half fit B)")
+        axes[-1, 0].set_xlabel("imposed stress; model windows from the packing's own (or interpolated) a:\n"
+                               "lower half fit A (rate scans only), upper half fit B (with stress scans at 0.79, 0.80, 0.81)",
+                               fontsize=8)
         fig.tight_layout()
         fig.savefig(root / "stress_runs.png", dpi=120)
 

@@ -8,7 +8,8 @@ scans, jammed points as constraints) — fit.json and windows.json (scripts/dem_
 each — and DIR/runs/*/flowcurve.csv (rate scans phi*_N*, stress scans stress_phi*_N*, single
 stress runs single_phi*), and writes DIR/flow_curves.png (data and both fitted models),
 DIR/a_of_phi.png (per-phi a with the power laws) and DIR/stress_runs.png (mean rate and its
-relative fluctuation in the stress-controlled runs, with both models' predicted windows).
+relative fluctuation in the stress-controlled runs, with both models' predicted windows) and
+DIR/series.png (the rate of the long stress-controlled runs series_*, time_series.csv).
 """
 import csv
 import json
@@ -133,6 +134,35 @@ def main(root):
                                fontsize=8)
         fig.tight_layout()
         fig.savefig(root / "stress_runs.png", dpi=120)
+
+    series = sorted((root / "runs").glob("series_*/time_series.csv"))
+    if series:
+        fig, ax = plt.subplots(figsize=(7.0, 4.2))
+        for k, run in enumerate(series):
+            rows = read_csv(run)
+            label = run.parent.name.replace("series_", "").replace("_", " ")
+            ax.plot(col(rows, "t"), np.clip(np.abs(col(rows, "mean_gdot")), 1e-9, None), lw=0.7, color=f"C{k % 10}", label=label)
+        ax.set_yscale("log")
+        ax.set_ylim(1e-9, 0.05)
+        lines = ["run  mean_rate(t>T/2)  std/mean(t>T/2)  time_at_rest_fraction  first_rest_t  dips_below_median/10"]
+        for run in series:
+            rows = read_csv(run)
+            t, g = col(rows, "t"), col(rows, "mean_gdot")
+            late = g[t > t[-1] / 2]
+            rest = np.abs(g) < 1e-6
+            flowing = g[~rest]
+            median = np.median(flowing) if flowing.size else np.nan
+            dips = int(np.sum(np.diff((g < 0.1 * median).astype(int)) == 1)) if flowing.size else 0
+            first = t[rest][0] if rest.any() else np.nan
+            lines.append(f"{run.parent.name}  {late.mean():.3g}  {late.std() / abs(late.mean()) if late.mean() else np.nan:.3g}  "
+                         f"{rest.mean():.3f}  {first:.0f}  {dips}")
+        (root / "series.txt").write_text("\n".join(lines) + "\n")
+        ax.set_xlabel("time (DEM units)")
+        ax.set_ylabel("|strain rate| (clipped at 1e-9: at rest)")
+        ax.set_title("stress-controlled DEM runs (rate feedback), fresh start at rate 1e-3", fontsize=9)
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(root / "series.png", dpi=120)
 
 
 if __name__ == "__main__":

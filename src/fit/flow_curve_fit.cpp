@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "rheochaos/base/validation.hpp"
@@ -289,9 +290,9 @@ FlowCurveFit fit_flow_curves(const std::vector<FlowCurveData>& data, const FlowC
     fit.warnings.push_back("no errors given and no degrees of freedom left: the errors cannot be estimated");
   }
   for (const auto& k : fit.constraints) {
-    if (k.g > tau) {
+    if (k.g > 0.01 * tau) {  // the continuation ran out of weight before holding it to τ/100
       fit.warnings.push_back("the jammed point at sigma = " + base::format_value(k.sigma) + " is violated: g = " +
-                             base::format_value(k.g) + " > tolerance " + base::format_value(tau));
+                             base::format_value(k.g) + " > tolerance/100 = " + base::format_value(0.01 * tau));
     }
   }
   if (!fit.converged) fit.warnings.push_back("the fit did not converge: " + fit.why);

@@ -128,6 +128,7 @@ all)
   "$0" series "$out" 0.80 1000 20000 0.0001 "$bin"
   "$0" series "$out" 0.79 1000 20000 0.001 "$bin"
   "$0" series "$out" 0.805 4000 20000 0.00008 "$bin"
+  "$0" series "$out" 0.79 4000 20000 0.001 "$bin"
   "$0" fit "$out" "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;

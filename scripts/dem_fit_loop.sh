@@ -10,6 +10,10 @@
 #   scripts/dem_fit_loop.sh series OUT PHI N T_END SIGMA... [BIN]
 #                                                  long stress-controlled runs (dem stress, rate
 #                                                  feedback) with their time series
+#   scripts/dem_fit_loop.sh thin TIME_SERIES.csv OUT.csv
+#                                                  a run's time_series.csv cut to t, mean_gdot,
+#                                                  sigma_xy, coordination, 4 digits (what
+#                                                  data/dem_fit keeps)
 #   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of data/dem_fit from DIR/runs
 #   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
 #                                                  the stress scans at phi 0.79, 0.80, 0.8005,
@@ -23,7 +27,7 @@
 set -euo pipefail
 stage=${1:?stage: flowcurves or stress}
 out=${2:?output directory}
-mkdir -p "$out"
+[[ $stage == thin ]] || mkdir -p "$out"
 
 run() {  # run DIR ARGS...: start, resume or skip one flow-curve run
   local dir=$1; shift
@@ -85,6 +89,12 @@ series)
       --sample-every 100 --json > "$dir.json" 2> "$dir.stderr" || { echo "failed $dir"; exit 1; }
     echo "$(date -u +%H:%M:%S) done  $dir"
   done
+  ;;
+thin)
+  dest=${3:?output file}
+  awk -F, 'BEGIN{OFS=","} /^#/ {print; next}
+           !h {for (i = 1; i <= NF; i++) c[$i] = i; h = 1; print "t,mean_gdot,sigma_xy,coordination"; next}
+           {printf "%.6g,%.4g,%.4g,%.4g\n", $c["t"], $c["mean_gdot"], $c["sigma_xy"], $c["coordination"]}' "$out" > "$dest"
   ;;
 fit)
   BIN=${3:-build/bin/rheochaos}

@@ -9,7 +9,8 @@ each — and DIR/runs/*/flowcurve.csv (rate scans phi*_N*, stress scans stress_p
 stress runs single_phi*), and writes DIR/flow_curves.png (data and both fitted models),
 DIR/a_of_phi.png (per-phi a with the power laws) and DIR/stress_runs.png (mean rate and its
 relative fluctuation in the stress-controlled runs, with both models' predicted windows) and
-DIR/series.png (the rate of the long stress-controlled runs series_*, time_series.csv).
+DIR/series.png and DIR/series.txt (the rate of the long stress-controlled runs series_*,
+rate_series.csv: their time_series.csv thinned by `dem_fit_loop.sh thin`).
 """
 import csv
 import json
@@ -135,7 +136,7 @@ def main(root):
         fig.tight_layout()
         fig.savefig(root / "stress_runs.png", dpi=120)
 
-    series = sorted((root / "runs").glob("series_*/time_series.csv"))
+    series = sorted((root / "runs").glob("series_*/rate_series.csv"))
     if series:
         fig, ax = plt.subplots(figsize=(7.0, 4.2))
         for k, run in enumerate(series):

@@ -14,18 +14,19 @@
 #                                                  a run's time_series.csv cut to t, mean_gdot,
 #                                                  sigma_xy, coordination, 4 digits (what
 #                                                  data/dem_fit keeps)
-#   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of data/dem_fit from DIR/runs
-#   scripts/dem_fit_loop.sh all OUT [BIN]          what data/dem_fit holds: the rate scans, then
-#                                                  the stress scans at phi 0.79, 0.80, 0.8005,
-#                                                  0.805, 0.81, fresh stress runs at 0.8005, a
-#                                                  stress scan at N = 4000, phi 0.80, the fits
+#   scripts/dem_fit_loop.sh fit DIR [BIN]          the fits and figures of DIR (data/dem_fit) from
+#                                                  the runs in DIR/runs
+#   scripts/dem_fit_loop.sh all DIR [BIN]          everything data/dem_fit holds: the runs into
+#                                                  DIR/runs (rate scans; stress scans at 0.79 …
+#                                                  0.81; fresh and long stress-controlled runs;
+#                                                  N = 4000 scans and runs), then `fit DIR`
 #
 # Every run is one `dem flowcurve` directory under OUT; a directory whose summary.json says the
 # run ended is skipped, one with a checkpoint is resumed (bit for bit), so the script can be
 # stopped (SIGINT/SIGTERM, or kill -STOP/-CONT to pause) and started again at any time.
 # One thread, nice 19: the machine is shared.
 set -euo pipefail
-stage=${1:?stage: flowcurves or stress}
+stage=${1:?stage: flowcurves, stress, single, series, thin, fit or all}
 out=${2:?output directory}
 [[ $stage == thin ]] || mkdir -p "$out"
 
@@ -99,6 +100,9 @@ thin)
 fit)
   BIN=${3:-build/bin/rheochaos}
   R=$out/runs
+  for ts in "$R"/series_*/time_series.csv; do  # what plot_dem_fit.py reads
+    [[ -f $ts ]] && "$0" thin "$ts" "$(dirname "$ts")/rate_series.csv"
+  done
   rho=1.386  # DEM mass density phi/(pi <r^2>) at phi = 0.80 (unit masses, <r^2> = 0.18375)
   # A: the rate scans (N = 1000) alone -- the loop's prediction uses no stress-controlled data.
   files=(); for phi in 0.78 0.79 0.80 0.805 0.81 0.82; do
@@ -124,21 +128,21 @@ fit)
   ;;
 all)
   bin=${3:-build/bin/rheochaos}
-  "$0" flowcurves "$out" "$bin"
+  "$0" flowcurves "$out/runs" "$bin"
   for phi in 0.79 0.80 0.81; do
-    "$0" stress "$out" "$phi" 1000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
+    "$0" stress "$out/runs" "$phi" 1000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
   done
-  "$0" stress "$out" 0.8005 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
-  "$0" stress "$out" 0.805 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
-  "$0" single "$out" 0.8005 1000 0.0001 0.0004 0.001 0.003 "$bin"
-  "$0" stress "$out" 0.80 4000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
-  "$0" stress "$out" 0.805 4000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
-  "$0" series "$out" 0.805 1000 20000 0.00002 0.00008 0.005 "$bin"
-  "$0" series "$out" 0.8005 1000 20000 0.0001 0.001 "$bin"
-  "$0" series "$out" 0.80 1000 20000 0.0001 "$bin"
-  "$0" series "$out" 0.79 1000 20000 0.001 "$bin"
-  "$0" series "$out" 0.805 4000 20000 0.00008 0.001 0.005 "$bin"
-  "$0" series "$out" 0.79 4000 20000 0.001 "$bin"
+  "$0" stress "$out/runs" 0.8005 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" stress "$out/runs" 0.805 1000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" single "$out/runs" 0.8005 1000 0.0001 0.0004 0.001 0.003 "$bin"
+  "$0" stress "$out/runs" 0.80 4000 0.0001 0.0003 0.0006 0.001 0.0015 0.002 0.003 0.005 0.01 "$bin"
+  "$0" stress "$out/runs" 0.805 4000 0.00005 0.0001 0.0002 0.0004 0.0006 0.0009 0.0015 0.003 "$bin"
+  "$0" series "$out/runs" 0.805 1000 20000 0.00002 0.00008 0.005 "$bin"
+  "$0" series "$out/runs" 0.8005 1000 20000 0.0001 0.001 "$bin"
+  "$0" series "$out/runs" 0.80 1000 20000 0.0001 "$bin"
+  "$0" series "$out/runs" 0.79 1000 20000 0.001 "$bin"
+  "$0" series "$out/runs" 0.805 4000 20000 0.00008 0.001 0.005 "$bin"
+  "$0" series "$out/runs" 0.79 4000 20000 0.001 "$bin"
   "$0" fit "$out" "$bin"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;

@@ -1,0 +1,42 @@
+#pragma once
+// The options of `fit flowcurve FILE…` and `fit gamma FILE`.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rheochaos/fit/flow_curve_study.hpp"
+#include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/step_response.hpp"
+#include "rheochaos/options/model_options.hpp"
+#include "rheochaos/recording/fit_files.hpp"
+
+namespace rheochaos::options {
+
+struct FlowCurveFitRequest {
+  std::vector<std::string> files;
+  std::vector<double> phi;  // one per file, in order; empty: the files' "# phi:" lines
+  bool ignore_errors = false, drop_unestimated = false, no_law = false;
+  std::optional<double> density;
+  std::optional<double> jammed_below;          // rate ≤ this: a jammed point (constraint g ≤ 0)
+  std::optional<double> constraint_tolerance;  // τ of the jammed-point constraints
+  // How file k is read; throws std::invalid_argument for a missing file, a --phi count that
+  // does not match the files or a density that is not > 0.
+  [[nodiscard]] recording::FlowCurveReading reading(std::size_t k) const;
+  // The fit, law and units settings of fit::study_flow_curves.
+  [[nodiscard]] fit::FlowCurveStudySettings study() const;
+};
+void add_flow_curve_fit_options(OptionTable& table, FlowCurveFitRequest& request);
+
+struct GammaFitRequest {
+  ModelRequest model;  // Γ is the unknown
+  std::string file;
+  double phi = 0.7975, sigma_before = 0.0, sigma = 0.0, t_step = 0.0, length = 10.0, plate_mass = 1.0;
+  int points = 65;
+  std::string bc = "walls";
+  fit::GammaFitSettings settings;
+  [[nodiscard]] fit::StepExperiment experiment() const;
+};
+void add_gamma_fit_options(OptionTable& table, GammaFitRequest& request);
+
+}  // namespace rheochaos::options

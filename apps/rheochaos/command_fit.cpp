@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "rheochaos/fit/fit_report.hpp"
+#include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/options/fit_options.hpp"
 #include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
@@ -49,26 +50,20 @@ int run(const FitFlowCurveOptions& o) {
     data.push_back(recording::read_flow_curve_data(r.files[k], how, &dropped));
     if (dropped > 0) std::cerr << "rheochaos: warning: " << r.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
   }
-  const fit::FlowCurveFit flow = fit::fit_flow_curves(data);
-  std::optional<fit::PowerLawFit> law;
-  if (!r.no_law && data.size() >= 3 && flow.valid_model()) law = fit::fit_power_law(flow);
-  std::optional<fit::ModelUnits> units;
-  if (flow.valid_model() && flow.b.value > 0) {
-    units = fit::model_units(flow.b.value, flow.c.value, r.density);
-  }
-  const auto j = reports::to_json(flow, law ? &*law : nullptr, units);
+  const fit::FlowCurveStudy s = fit::study_flow_curves(data, r.study());
+  const auto j = reports::to_json(s.flow, s.law_or_null(), s.units);
   if (!o.common.output_dir.empty()) {
     const auto dir = prepare_output_dir(o.common.output_dir);
     write_json_file(dir / "fit.json", j);
-    recording::write_residuals(dir / "residuals.csv", data, flow);
-    if (units && (law || data.size() == 1)) {
-      std::ofstream(dir / "model.toml") << fit::model_file_text(flow, law ? &*law : nullptr, *units,
+    recording::write_residuals(dir / "residuals.csv", data, s.flow);
+    if (s.units && (s.law || data.size() == 1)) {
+      std::ofstream(dir / "model.toml") << fit::model_file_text(s.flow, s.law_or_null(), *s.units,
                                                                  {"rheochaos fit flowcurve: read with --config FILE"});
     }
   }
-  print_result(o.common, j, fit::report_text(flow, law ? &*law : nullptr, units));
-  if (!flow.valid_model()) {
-    std::cerr << "rheochaos: error: " << (flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + flow.why)
+  print_result(o.common, j, fit::report_text(s.flow, s.law_or_null(), s.units));
+  if (!s.flow.valid_model()) {
+    std::cerr << "rheochaos: error: " << (s.flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + s.flow.why)
               << " (best point printed above)\n";
     return exit_failure;
   }

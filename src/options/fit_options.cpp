@@ -17,6 +17,9 @@ void add_flow_curve_fit_options(OptionTable& t, FlowCurveFitRequest& r) {
   t.flag("drop-unestimated", r.drop_unestimated, "Drop points whose error is nan (too few samples)");
   t.flag("no-law", r.no_law, "Do not fit the a(phi) power law (done for 3 or more files)");
   t.number("density", r.density, "Mass density of the data (DEM: phi/(pi <r^2>)) for length units");
+  t.number("jammed-below", r.jammed_below, "Points with rate <= this are jammed: constraints g(sigma) <= 0");
+  t.number("constraint-tolerance", r.constraint_tolerance,
+           "Tolerance of the jammed-point constraints (default: 1e-3 x the median flowing rate)");
 }
 
 recording::FlowCurveReading FlowCurveFitRequest::reading(std::size_t k) const {
@@ -26,7 +29,15 @@ recording::FlowCurveReading FlowCurveFitRequest::reading(std::size_t k) const {
                                 std::to_string(files.size()) + " files (give it once per file, in order)");
   }
   require_file(files.at(k));
-  return {phi.empty() ? std::nullopt : std::optional(phi[k]), ignore_errors, drop_unestimated};
+  return {phi.empty() ? std::nullopt : std::optional(phi[k]), ignore_errors, drop_unestimated, jammed_below};
+}
+
+fit::FlowCurveStudySettings FlowCurveFitRequest::study() const {
+  fit::FlowCurveStudySettings s;
+  s.fit_law = !no_law;
+  s.density = density;
+  s.fit.constraint_tolerance = constraint_tolerance;
+  return s;
 }
 
 void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
 #include "rheochaos/fit/step_response.hpp"
 #include "rheochaos/options/model_options.hpp"
@@ -17,9 +18,13 @@ struct FlowCurveFitRequest {
   std::vector<double> phi;  // one per file, in order; empty: the files' "# phi:" lines
   bool ignore_errors = false, drop_unestimated = false, no_law = false;
   std::optional<double> density;
+  std::optional<double> jammed_below;          // rate ≤ this: a jammed point (constraint g ≤ 0)
+  std::optional<double> constraint_tolerance;  // τ of the jammed-point constraints
   // How file k is read; throws std::invalid_argument for a missing file, a --phi count that
   // does not match the files or a density that is not > 0.
   [[nodiscard]] recording::FlowCurveReading reading(std::size_t k) const;
+  // The fit, law and units settings of fit::study_flow_curves.
+  [[nodiscard]] fit::FlowCurveStudySettings study() const;
 };
 void add_flow_curve_fit_options(OptionTable& table, FlowCurveFitRequest& request);
 

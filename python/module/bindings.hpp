@@ -12,6 +12,7 @@ void bind_integrate(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 void bind_fit(pybind11::module_& m);
 void bind_dem(pybind11::module_& m);
+void bind_collision(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
 
 }  // namespace rheochaos::python

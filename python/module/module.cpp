@@ -20,5 +20,6 @@ PYBIND11_MODULE(_core, m) {
   rheochaos::python::bind_analysis(m);
   rheochaos::python::bind_fit(m);
   rheochaos::python::bind_dem(m);
+  rheochaos::python::bind_collision(m);
   rheochaos::python::bind_sweep(m);
 }

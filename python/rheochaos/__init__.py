@@ -580,6 +580,19 @@ for _f in (dem_shear, dem_flowcurve, dem_stress):
     _f.__doc__ = _f.__doc__.replace("{doc}", _DEM_DOC)
 
 
+def dem_collide(k: float = 1.0, eta: float = 1.0, clip_attractive: bool = False, speed: float = 0.1,
+                steps_per_contact: float = 2000.0) -> dict:
+    """A head-on collision of two unit-mass disks of diameter 1 with the full DEM machinery (pair
+    list, contact law, velocity Verlet), as ``rheochaos dem collide --json``: ``restitution``
+    (normal coefficient of restitution), ``contact_time`` (first touch to separation), their
+    closed forms ``restitution_closed_form`` and ``contact_time_closed_form`` (None when the
+    contact is not underdamped), ``m_eff``, ``dt``. ``k``, ``eta``: spring constant and damping
+    rate (normal and tangential); ``clip_attractive``: the contact ends where the normal force
+    reaches 0, not the overlap; ``speed``: approach speed; ``steps_per_contact``: resolution.
+    Bad input raises ValueError with the CLI's message."""
+    return _core._dem_collide(float(k), float(eta), bool(clip_attractive), float(speed), float(steps_per_contact))
+
+
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
               bc: str = "walls", length: Optional[float] = None, plate_mass: float = 0.0,
               k_points: int = 0, k_max: float = 0.0, **model_kwargs: Any) -> dict:
@@ -647,4 +660,4 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
            "fit_flowcurve", "fit_gamma", "FitError",
-           "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]
+           "dem_collide", "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]

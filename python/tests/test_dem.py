@@ -86,3 +86,20 @@ def test_bad_input_raises_value_error(call, kwargs, named):
 def test_wrong_types_raise_type_error(kwargs):
     with pytest.raises(TypeError):
         rheochaos.dem_shear(**{"threads": 1, "strain": 0.05, "transient": 0.01, **kwargs})
+
+
+@pytest.mark.parametrize("flags", [dict(), dict(k=2.0), dict(k=0.5, eta=0.1, clip_attractive=True, speed=0.3)])
+def test_collide_is_the_cli_json(cli, flags):
+    args = []
+    for key, value in flags.items():
+        name = "--" + key.replace("_", "-")
+        args += [name] if value is True else [name, repr(value)]
+    assert_same(rheochaos.dem_collide(**flags), cli("dem", "collide", *args))
+
+
+def test_collide_refuses_what_the_cli_refuses(cli_run):
+    with pytest.raises(ValueError) as python_error:
+        rheochaos.dem_collide(speed=1e30)
+    refused = cli_run("dem", "collide", "--speed", "1e30")
+    assert refused.returncode == 2
+    assert refused.stderr.strip() == "rheochaos: error: " + str(python_error.value)

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "rheochaos/dem/protocols.hpp"
 #include "rheochaos/base/validation.hpp"
@@ -15,8 +16,18 @@ CollisionResult simulate_collision(const CollisionSettings& s) {
   base::require_positive("mass", s.mass2);
   base::require_positive("speed", s.speed);
   base::require_positive("steps per contact", s.steps_per_contact);
+  if (s.steps_per_contact > 1e6) {
+    throw std::invalid_argument("steps per contact = " + base::format_value(s.steps_per_contact) + " must be <= 1e6");
+  }
   const double meff = s.mass1 * s.mass2 / (s.mass1 + s.mass2);
   const double w0sq = s.contact.k_n / meff;
+  // the undamped overlap's maximum, speed/ω0, bounds the damped one: the disks must not pass
+  if (s.speed / std::sqrt(w0sq) > 0.5 * (s.radius1 + s.radius2)) {
+    throw std::invalid_argument("speed = " + base::format_value(s.speed) + " overlaps the disks by up to " +
+                                base::format_value(s.speed / std::sqrt(w0sq)) +
+                                ", more than half their radii's sum: too fast for k_n = " +
+                                base::format_value(s.contact.k_n));
+  }
   const double g = 0.5 * s.contact.eta_n;
   const double scale = (w0sq > g * g) ? std::numbers::pi / std::sqrt(w0sq - g * g) : std::numbers::pi / std::sqrt(w0sq);
   const double dt = scale / s.steps_per_contact;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,29 @@ TEST(DemCollision, TableUsesTheDeltaZeroConvention) {
   // and without the m_eff scaling of the dashpot (F = −η v_n, m_eff = 1/2) neither
   const double w = std::sqrt(2.0 - 1.0);  // ω0² = 2k, γ = η/(2 m_eff) = 1
   EXPECT_GT(std::fabs(std::acos(-1.0) / w - 2.375), 0.5);
+}
+
+// Settings that would never end (10^30 steps per contact) or send the disks through each other
+// (an approach faster than the spring can stop) are refused, naming the value.
+TEST(DemCollision, RefusesEndlessOrPassingThroughCollisions) {
+  CollisionSettings s;
+  s.steps_per_contact = 1e30;
+  try {
+    (void)simulate_collision(s);
+    FAIL() << "1e30 steps per contact accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("steps per contact = 1e+30"), std::string::npos) << e.what();
+  }
+  s = CollisionSettings{};
+  s.speed = 1e30;
+  try {
+    (void)simulate_collision(s);
+    FAIL() << "speed 1e30 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("speed = 1e+30"), std::string::npos) << e.what();
+  }
+  s.speed = 0.5;  // overlap up to 0.5/sqrt(2) = 0.35 < 0.5: fine
+  EXPECT_GT(simulate_collision(s).restitution, 0.0);
 }
 
 }  // namespace rheochaos::dem

@@ -1,0 +1,147 @@
+# %% [markdown]
+# # Video 1 — snapshots of the local shear stress in the DEM under stress control
+#
+# The paper's Video 1 shows "four snapshots of the local stress, revealing large scale,
+# time-dependent structures" at φ = 0.8035 (path 2) under stress control. This notebook runs the
+# same protocol (`rheochaos.dem_stress`: frozen rough bottom layer, rigid top wall driven by
+# σ·L_x; the `rheochaos dem stress` command) with `map_cells` stress maps: every `fields_every`
+# time units the run coarse-grains σ_xy and the pressure on map_cells × map_cells cells of the
+# free layer between the walls (`dem::stress_map`: each contact's r_ij ⊗ F_ij is shared half and
+# half between its two disks' cells, each disk's kinetic m u ⊗ u, relative to the linear
+# profile, goes to its own cell; the area-weighted mean over cells is the global stress). The
+# maps are written to `stress_maps.h5` in the run's directory and read here with h5py. σ_xy
+# changes sign locally, so it is drawn with a diverging colormap centred on 0 (red: stress in
+# the driving direction, blue: against it).
+#
+# **Parameters**: φ = 0.8035, σ = 0.003 (the path-2 stress at which notebook 05's N = 1000 run
+# jammed), μ = 2, k = η = 1, dt = 0.05, seed 1.
+# **Size**: `full` N = 8000 disks, t = 1000, a map every 5 time units on 32 × 32 cells (201
+# frames); `small` (CI) N = 200, t = 10, a map every 2 on 6 × 6 cells.
+# **Differs from the paper**: the paper does not state N, σ or the coarse-graining of its video;
+# its large-scale structures are reported for much larger systems (the s-shape survives only below
+# N ≈ 24 000, and the chaotic state is the large-system one). N = 8000 is what a notebook run of a
+# few minutes affords. The maps are instantaneous (not time-averaged), so cell-to-cell force-chain
+# noise is part of the picture; the strip chart under the frames gives a number per frame for how
+# heterogeneous each map is. The full size ran in the time printed at the end (2-core machine).
+
+# %%
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import h5py
+import matplotlib.pyplot as plt
+import numpy as np
+from IPython.display import HTML, display
+from matplotlib import animation
+
+import rheochaos
+
+full = os.environ.get("RHEOCHAOS_NOTEBOOK_SIZE", "full") == "full"
+phi, sigma = 0.8035, 0.003
+if full:
+    particles, t_end, fields_every, cells = 8000, 1000.0, 5.0, 32
+else:
+    particles, t_end, fields_every, cells = 200, 10.0, 2.0, 6
+started = time.monotonic()
+print("rheochaos", rheochaos.__version__, "| size:", "full" if full else "small")
+
+# %%
+run_dir = Path(tempfile.mkdtemp(prefix="rheochaos-07-"))  # the run's files (its checkpoint too)
+r = rheochaos.dem_stress(particles=particles, phi=phi, sigma=sigma, t_end=t_end, fields_every=fields_every,
+                         map_cells=cells, threads=2, output=run_dir)
+s = r["series"]
+print(f"<gdot> = {r['mean_gdot']:.3e} +- std {r['std_gdot']:.2e} over the second half; final {s['gamma_dot'][-1]:.3e}")
+with h5py.File(run_dir / "stress_maps.h5", "r") as f:
+    t_maps, xs, ys = f["t"][:], f["x"][:], f["y"][:]
+    maps, pressure = f["sigma_xy"][:], f["pressure"][:]  # frames x ny x nx
+print(f"{len(t_maps)} maps of {maps.shape[2]} x {maps.shape[1]} cells (x, y), t = {t_maps[0]:g} ... {t_maps[-1]:g}; "
+      f"cells {xs[1] - xs[0]:.2f} x {ys[1] - ys[0]:.2f}")
+
+# %% [markdown]
+# How heterogeneous each map is: the spread of σ_xy over the cells relative to the map's mean
+# (the imposed σ once the flow is established), and the fraction of cells with σ_xy < 0.
+
+# %%
+mean_cell = maps.mean(axis=(1, 2))
+spread = maps.std(axis=(1, 2)) / np.maximum(np.abs(mean_cell), 1e-12)
+negative = (maps < 0).mean(axis=(1, 2))
+late = t_maps >= 0.2 * t_end
+print(f"after t = {0.2 * t_end:g}: map mean {mean_cell[late].mean():.3e} (imposed {sigma}), "
+      f"spread/mean {np.median(spread[late]):.2f} (median; {spread[late].min():.2f} ... {spread[late].max():.2f}), "
+      f"cells with sigma_xy < 0: {100 * negative[late].mean():.0f} %")
+
+# %% [markdown]
+# ## Four snapshots
+# Equally spaced over the run after the start-up (the wall starts at rest), with one colour scale
+# for all four: symmetric about 0 at the 99th percentile of |σ_xy| over the late frames, so a few
+# extreme cells do not wash out the rest.
+
+# %%
+dx, dy = xs[1] - xs[0], ys[1] - ys[0]
+extent = (xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2)
+vmax = float(np.percentile(np.abs(maps[late]), 99)) or 1.0
+chosen = np.linspace(np.flatnonzero(late)[0], len(t_maps) - 1, 4).round().astype(int)
+fig, axes = plt.subplots(1, 4, figsize=(13, 3.9), constrained_layout=True)
+for ax, k in zip(axes, chosen):
+    im = ax.imshow(maps[k], origin="lower", extent=extent, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="equal",
+                   interpolation="nearest")
+    ax.set_title(f"t = {t_maps[k]:g}", fontsize=10)
+    ax.set_xlabel("x (flow)")
+axes[0].set_ylabel("y (gradient)")
+fig.colorbar(im, ax=axes, shrink=0.85, label="local σ_xy")
+fig.suptitle(f"DEM stress control: N = {particles}, φ = {phi}, σ = {sigma}, {cells} × {cells} cells")
+if full:  # the README's copy
+    os.makedirs("figures", exist_ok=True)
+    fig.savefig("figures/video1_stress_snapshots.png", dpi=100)
+
+# %%
+fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 4.8), sharex=True, constrained_layout=True)
+a1.plot(s["time"], s["gamma_dot"], lw=0.7)
+for k in chosen:
+    a1.axvline(t_maps[k], color="0.5", lw=0.8, ls=":")
+a1.set_ylabel("γ̇(t) (wall)")
+a2.plot(t_maps, spread, "o-", ms=2, lw=0.7)
+a2.set_ylabel("std/mean of σ_xy over cells")
+a2.set_yscale("log")
+a2.set_xlabel("t (dotted: the four snapshots)")
+
+# %% [markdown]
+# ## The animation
+# Every map of the run as one frame (same colour scale). Saved as a GIF with Pillow
+# (Debian's python3-pil) in the full run, and embedded here as an HTML/JavaScript player.
+
+# %%
+fig, ax = plt.subplots(figsize=(5.2, 4.6), constrained_layout=True)
+im = ax.imshow(maps[0], origin="lower", extent=extent, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="equal",
+               interpolation="nearest")
+fig.colorbar(im, ax=ax, shrink=0.85, label="local σ_xy")
+title = ax.set_title("")
+ax.set_xlabel("x (flow)")
+ax.set_ylabel("y (gradient)")
+
+
+def draw(k):
+    im.set_data(maps[k])
+    title.set_text(f"N = {particles}, φ = {phi}, σ = {sigma}: t = {t_maps[k]:g}")
+    return im, title
+
+
+movie = animation.FuncAnimation(fig, draw, frames=len(t_maps), interval=80, blit=False)
+if full:
+    movie.save("figures/video1_stress_maps.gif", writer=animation.PillowWriter(fps=12), dpi=60)
+display(HTML(movie.to_jshtml(fps=12, default_mode="loop")))
+plt.close(fig)
+
+# %% [markdown]
+# What the full run shows (N = 8000, the export): the printed lines above are the data. The
+# maps are far from homogeneous at every frame — the cell-to-cell spread of σ_xy is of the order
+# of the mean and a sizeable fraction of cells carries a negative shear stress — but the
+# structure is at the scale of a few cells (force chains of a few diameters), not the
+# system-spanning bands of the paper's video; γ̇(t) stays smooth at this N. Larger systems
+# (`particles=`) and longer runs are the next thing to try; `r["series"]` has every sample and
+# `run_dir` the run's files (`dem_plots.py map DIR K` draws one frame from the command line).
+
+# %%
+print(f"run time {time.monotonic() - started:.1f} s")

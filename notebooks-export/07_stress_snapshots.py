@@ -15,7 +15,7 @@
 #
 # **Parameters**: φ = 0.8035, σ = 0.003 (the path-2 stress at which notebook 05's N = 1000 run
 # jammed), μ = 2, k = η = 1, dt = 0.05, seed 1.
-# **Size**: `full` N = 8000 disks, t = 1000, a map every 5 time units on 32 × 32 cells (201
+# **Size**: `full` N = 8000 disks, t = 1000, a map every 10 time units on 32 × 32 cells (101
 # frames); `small` (CI) N = 200, t = 10, a map every 2 on 6 × 6 cells.
 # **Differs from the paper**: the paper does not state N, σ or the coarse-graining of its video;
 # its large-scale structures are reported for much larger systems (the s-shape survives only below
@@ -41,7 +41,7 @@ import rheochaos
 full = os.environ.get("RHEOCHAOS_NOTEBOOK_SIZE", "full") == "full"
 phi, sigma = 0.8035, 0.003
 if full:
-    particles, t_end, fields_every, cells = 8000, 1000.0, 5.0, 32
+    particles, t_end, fields_every, cells = 8000, 1000.0, 10.0, 32
 else:
     particles, t_end, fields_every, cells = 200, 10.0, 2.0, 6
 started = time.monotonic()
@@ -113,7 +113,7 @@ a2.set_xlabel("t (dotted: the four snapshots)")
 # (Debian's python3-pil) in the full run, and embedded here as an HTML/JavaScript player.
 
 # %%
-fig, ax = plt.subplots(figsize=(5.2, 4.6), constrained_layout=True)
+fig, ax = plt.subplots(figsize=(5.2, 4.6), dpi=60, constrained_layout=True)  # 60 dpi: a small export
 im = ax.imshow(maps[0], origin="lower", extent=extent, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="equal",
                interpolation="nearest")
 fig.colorbar(im, ax=ax, shrink=0.85, label="local σ_xy")
@@ -128,10 +128,10 @@ def draw(k):
     return im, title
 
 
-movie = animation.FuncAnimation(fig, draw, frames=len(t_maps), interval=80, blit=False)
+movie = animation.FuncAnimation(fig, draw, frames=len(t_maps), interval=125, blit=False)
 if full:
-    movie.save("figures/video1_stress_maps.gif", writer=animation.PillowWriter(fps=12), dpi=60)
-display(HTML(movie.to_jshtml(fps=12, default_mode="loop")))
+    movie.save("figures/video1_stress_maps.gif", writer=animation.PillowWriter(fps=8))
+display(HTML(movie.to_jshtml(fps=8, default_mode="loop")))
 plt.close(fig)
 
 # %% [markdown]

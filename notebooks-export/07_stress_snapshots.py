@@ -15,7 +15,7 @@
 #
 # **Parameters**: φ = 0.8035, σ = 0.003 (the path-2 stress at which notebook 05's N = 1000 run
 # jammed), μ = 2, k = η = 1, dt = 0.05, seed 1.
-# **Size**: `full` N = 8000 disks, t = 1000, a map every 10 time units on 32 × 32 cells (101
+# **Size**: `full` N = 8000 disks, t = 1000, a map every 20 time units on 32 × 32 cells (51
 # frames); `small` (CI) N = 200, t = 10, a map every 2 on 6 × 6 cells.
 # **Differs from the paper**: the paper does not state N, σ or the coarse-graining of its video;
 # its large-scale structures are reported for much larger systems (the s-shape survives only below
@@ -41,7 +41,7 @@ import rheochaos
 full = os.environ.get("RHEOCHAOS_NOTEBOOK_SIZE", "full") == "full"
 phi, sigma = 0.8035, 0.003
 if full:
-    particles, t_end, fields_every, cells = 8000, 1000.0, 10.0, 32
+    particles, t_end, fields_every, cells = 8000, 1000.0, 20.0, 32
 else:
     particles, t_end, fields_every, cells = 200, 10.0, 2.0, 6
 started = time.monotonic()
@@ -60,17 +60,24 @@ print(f"{len(t_maps)} maps of {maps.shape[2]} x {maps.shape[1]} cells (x, y), t 
       f"cells {xs[1] - xs[0]:.2f} x {ys[1] - ys[0]:.2f}")
 
 # %% [markdown]
-# How heterogeneous each map is: the spread of σ_xy over the cells relative to the map's mean
-# (the imposed σ once the flow is established), and the fraction of cells with σ_xy < 0.
+# How heterogeneous each map is: the spread of σ_xy over the cells relative to the map's mean,
+# and the fraction of cells with σ_xy < 0 — over the frames after the start-up (t ≥ 0.4 t_end;
+# the wall starts at rest and γ̇ takes a few hundred time units to level off). Also the measured
+# global σ_xy against the imposed σ and the map's profile across the gap (mean over x and those
+# frames): where they differ, the layer is still taking up momentum from the wall.
 
 # %%
 mean_cell = maps.mean(axis=(1, 2))
 spread = maps.std(axis=(1, 2)) / np.maximum(np.abs(mean_cell), 1e-12)
 negative = (maps < 0).mean(axis=(1, 2))
-late = t_maps >= 0.2 * t_end
-print(f"after t = {0.2 * t_end:g}: map mean {mean_cell[late].mean():.3e} (imposed {sigma}), "
+late = t_maps >= 0.4 * t_end
+print(f"after t = {0.4 * t_end:g}: map mean {mean_cell[late].mean():.3e}, "
       f"spread/mean {np.median(spread[late]):.2f} (median; {spread[late].min():.2f} ... {spread[late].max():.2f}), "
       f"cells with sigma_xy < 0: {100 * negative[late].mean():.0f} %")
+after = s["time"] >= 0.4 * t_end
+print(f"measured global sigma_xy {s['sigma_xy'][after].mean():.3e} against the imposed {sigma}")
+profile = maps[late].mean(axis=(0, 2))
+print("sigma_xy(y), bottom to top:", " ".join(f"{v:.2e}" for v in profile))
 
 # %% [markdown]
 # ## Four snapshots
@@ -135,13 +142,21 @@ display(HTML(movie.to_jshtml(fps=8, default_mode="loop")))
 plt.close(fig)
 
 # %% [markdown]
-# What the full run shows (N = 8000, the export): the printed lines above are the data. The
-# maps are far from homogeneous at every frame — the cell-to-cell spread of σ_xy is of the order
-# of the mean and a sizeable fraction of cells carries a negative shear stress — but the
-# structure is at the scale of a few cells (force chains of a few diameters), not the
-# system-spanning bands of the paper's video; γ̇(t) stays smooth at this N. Larger systems
-# (`particles=`) and longer runs are the next thing to try; `r["series"]` has every sample and
-# `run_dir` the run's files (`dem_plots.py map DIR K` draws one frame from the command line).
+# What the full run shows (N = 8000, the export; the printed lines above are the data):
+# - γ̇(t) rises for about 400 time units and then stays near 0.002 (no jamming at this N,
+#   unlike notebook 05's N = 1000 run at the same φ and σ);
+# - the measured global σ_xy stays below the imposed σ over the whole run, and σ_xy(y) is flat in
+#   the bulk and rises towards the top wall: the layer is still taking up momentum, a slow
+#   start-up rather than a stationary state;
+# - the maps are far from homogeneous: the cell-to-cell spread of σ_xy is of the order of its
+#   mean and a part of the cells carries a negative shear stress; in the later frames the
+#   high-stress cells line up in stripes along the diagonal from upper left to lower right — the
+#   compressive principal direction of this shear (the top wall moves to +x) — tens of diameters
+#   long, the kind of structure the paper's video shows "propagating in the principal stress
+#   direction". Whether they form and dissolve chaotically, as in the paper, needs longer runs of
+#   larger systems (`particles=`, `t_end=`; `run_dir` holds the checkpoint: `resume=True` with
+#   a larger `t_end` extends the run). `r["series"]` has every sample; `dem_plots.py map DIR K`
+#   draws one frame of a run directory from the command line.
 
 # %%
 print(f"run time {time.monotonic() - started:.1f} s")

@@ -10,7 +10,7 @@ packages=(
   libsundials-dev libeigen3-dev libfftw3-dev libgsl-dev libhdf5-dev
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev pybind11-dev liblapack-dev
-  python3 python3-dev python3-numpy python3-matplotlib python3-h5py python3-scipy python3-pytest
+  python3 python3-dev python3-numpy python3-matplotlib python3-pil python3-h5py python3-scipy python3-pytest
   python3-nbformat python3-nbclient python3-nbconvert python3-ipykernel
   lammps
   libopenmpi-dev openmpi-bin

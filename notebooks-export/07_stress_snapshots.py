@@ -11,7 +11,12 @@
 # profile, goes to its own cell; the area-weighted mean over cells is the global stress). The
 # maps are written to `stress_maps.h5` in the run's directory and read here with h5py. σ_xy
 # changes sign locally, so it is drawn with a diverging colormap centred on 0 (red: stress in
-# the driving direction, blue: against it).
+# the driving direction, blue: against it). The same run is also drawn disk by disk at four
+# chosen times (`rheochaos.dem_particles`, `dem::particle_stresses`: each disk's half of
+# r_ij ⊗ F_ij over its contacts, plus its kinetic part, over its share of the area): the run is
+# made in four pieces, each continuing the last from its checkpoint up to the next chosen time
+# (`resume=True` with a larger `t_end`, bit for bit the uninterrupted run), and the state where
+# each piece ends is the snapshot.
 #
 # **Parameters**: φ = 0.8035, σ = 0.003 (the path-2 stress at which notebook 05's N = 1000 run
 # jammed), μ = 2, k = η = 1, dt = 0.05, seed 1.
@@ -49,9 +54,14 @@ print("rheochaos", rheochaos.__version__, "| size:", "full" if full else "small"
 
 # %%
 run_dir = Path(tempfile.mkdtemp(prefix="rheochaos-07-"))  # the run's files (its checkpoint too)
-r = rheochaos.dem_stress(particles=particles, phi=phi, sigma=sigma, t_end=t_end, fields_every=fields_every,
-                         map_cells=cells, threads=2, output=run_dir)
-s = r["series"]
+snapshot_times = [0.4 * t_end, 0.6 * t_end, 0.8 * t_end, t_end]
+pieces, disks = [], []
+for k, t in enumerate(snapshot_times):  # each piece continues the last up to the next time
+    r = rheochaos.dem_stress(particles=particles, phi=phi, sigma=sigma, t_end=t, fields_every=fields_every,
+                             map_cells=cells, threads=2, output=run_dir, resume=k > 0)
+    pieces.append(r["series"])
+    disks.append(rheochaos.dem_particles(run_dir))  # the state where this piece ended
+s = {key: np.concatenate([p[key] for p in pieces]) for key in pieces[0]}  # the whole run's samples
 print(f"<gdot> = {r['mean_gdot']:.3e} +- std {r['std_gdot']:.2e} over the second half; final {s['gamma_dot'][-1]:.3e}")
 with h5py.File(run_dir / "stress_maps.h5", "r") as f:
     t_maps, xs, ys = f["t"][:], f["x"][:], f["y"][:]
@@ -81,7 +91,7 @@ print("sigma_xy(y), bottom to top:", " ".join(f"{v:.2e}" for v in profile))
 
 # %% [markdown]
 # ## Four snapshots
-# Equally spaced over the run after the start-up (the wall starts at rest), with one colour scale
+# At the four chosen times after the start-up (the wall starts at rest), with one colour scale
 # for all four: symmetric about 0 at the 99th percentile of |σ_xy| over the late frames, so a few
 # extreme cells do not wash out the rest.
 
@@ -89,7 +99,7 @@ print("sigma_xy(y), bottom to top:", " ".join(f"{v:.2e}" for v in profile))
 dx, dy = xs[1] - xs[0], ys[1] - ys[0]
 extent = (xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2)
 vmax = float(np.percentile(np.abs(maps[late]), 99)) or 1.0
-chosen = np.linspace(np.flatnonzero(late)[0], len(t_maps) - 1, 4).round().astype(int)
+chosen = [int(np.argmin(np.abs(t_maps - t))) for t in snapshot_times]  # the maps at the chosen times
 fig, axes = plt.subplots(1, 4, figsize=(13, 3.9), constrained_layout=True)
 for ax, k in zip(axes, chosen):
     im = ax.imshow(maps[k], origin="lower", extent=extent, cmap="RdBu_r", vmin=-vmax, vmax=vmax, aspect="equal",
@@ -113,6 +123,42 @@ a2.plot(t_maps, spread, "o-", ms=2, lw=0.7)
 a2.set_ylabel("std/mean of σ_xy over cells")
 a2.set_yscale("log")
 a2.set_xlabel("t (dotted: the four snapshots)")
+plt.show()
+
+# %% [markdown]
+# ## The same four times, disk by disk
+# Each free disk coloured by its own σ_xy (frozen bottom and top wall disks grey), the colour
+# scale symmetric about 0 at the 98th percentile of |σ_xy| over the free disks of the four
+# states. At the particle scale the stress sits on force chains; the cell maps above average
+# them over a few diameters.
+
+# %%
+from matplotlib.collections import EllipseCollection
+
+free_all = np.concatenate([d["sigma_xy"][d["group"] == 0] for d in disks])
+dmax = float(np.percentile(np.abs(free_all), 98)) or 1.0
+fig, axes = plt.subplots(1, 4, figsize=(13, 3.9), constrained_layout=True)
+for ax, d in zip(axes, disks):
+    diam = 2.0 * d["radius"]
+    free = d["group"] == 0
+    for mask, kwargs in ((free, dict(cmap="RdBu_r", clim=(-dmax, dmax))), (~free, dict(facecolors="0.6"))):
+        centres = np.c_[d["x"][mask], d["y"][mask]]
+        disks_drawn = EllipseCollection(diam[mask], diam[mask], 0.0, units="xy", offsets=centres,
+                                        offset_transform=ax.transData, linewidths=0, **kwargs)
+        if mask is free:
+            disks_drawn.set_array(d["sigma_xy"][free])
+            drawn = disks_drawn
+        ax.add_collection(disks_drawn)
+    ax.set_xlim(0, d["lx"])
+    ax.set_ylim(0, d["ly"])
+    ax.set_aspect("equal")
+    ax.set_title(f"t = {d['time']:g}", fontsize=10)
+    ax.set_xlabel("x (flow)")
+axes[0].set_ylabel("y (gradient)")
+fig.colorbar(drawn, ax=axes, shrink=0.85, label="σ_xy of each disk")
+fig.suptitle(f"the same run disk by disk (N = {particles}; grey: frozen bottom and top wall)")
+if full:
+    fig.savefig("figures/video1_disk_stresses.png", dpi=100)
 
 # %% [markdown]
 # ## The animation

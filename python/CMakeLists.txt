@@ -14,6 +14,7 @@ pybind11_add_module(rheochaos_python NO_EXTRAS  # no LTO: its serial-LTRANS warn
   module/bind_fit.cpp
   module/bind_dem.cpp
   module/bind_collision.cpp
+  module/bind_dem_snapshots.cpp
   module/bind_sweep.cpp)
 set_target_properties(rheochaos_python PROPERTIES
   OUTPUT_NAME _core

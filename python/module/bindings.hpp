@@ -13,6 +13,7 @@ void bind_analysis(pybind11::module_& m);
 void bind_fit(pybind11::module_& m);
 void bind_dem(pybind11::module_& m);
 void bind_collision(pybind11::module_& m);
+void bind_dem_snapshots(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
 
 }  // namespace rheochaos::python

@@ -21,5 +21,6 @@ PYBIND11_MODULE(_core, m) {
   rheochaos::python::bind_fit(m);
   rheochaos::python::bind_dem(m);
   rheochaos::python::bind_collision(m);
+  rheochaos::python::bind_dem_snapshots(m);
   rheochaos::python::bind_sweep(m);
 }

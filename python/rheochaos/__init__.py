@@ -593,6 +593,27 @@ def dem_collide(k: float = 1.0, eta: float = 1.0, clip_attractive: bool = False,
     return _core._dem_collide(float(k), float(eta), bool(clip_attractive), float(speed), float(steps_per_contact))
 
 
+def dem_particles(checkpoint: Union[str, "os.PathLike[str]"]) -> dict:
+    """The disks of a DEM run's state with their stresses (``dem::particle_stresses``): the
+    snapshot where the run in ``checkpoint`` (a run directory or its checkpoint.h5) ended. Run
+    ``dem_stress(..., output=DIR)`` up to each time wanted, continuing with ``resume=True`` and
+    a larger ``t_end`` (bit for bit the uninterrupted run), to take snapshots at chosen times.
+
+    Returns ``time``, ``clock`` (the run's: time or strain), ``protocol``, the box ``lx``,
+    ``ly``, ``y_range`` (where the free disks live: the box, or between the walls' faces) and
+    NumPy arrays per disk: ``x``, ``y``, ``radius``, ``group`` (0 free, 1 frozen bottom, 2 top
+    wall), ``area`` (its share a_i of the area), ``sigma_xy`` and ``pressure``: disk i's
+    contact stress (half of r_ij F_ij of each of its contacts) plus, for a free disk, its
+    kinetic stress m u u (relative to the linear profile), over a_i — the area-weighted mean over
+    the free disks is the free layer's stress (a periodic box's global stress).
+    Raises ValueError for a missing file or a checkpoint that is not a DEM run's.
+    """
+    path = os.fspath(checkpoint)
+    if os.path.isdir(path):
+        path = os.path.join(path, "checkpoint.h5")
+    return _core._dem_particles(path)
+
+
 def stability(phi: float = 0.7975, sigma: float = 0.17, k: float = 0.0, state: str = "auto",
               bc: str = "walls", length: Optional[float] = None, plate_mass: float = 0.0,
               k_points: int = 0, k_max: float = 0.0, **model_kwargs: Any) -> dict:
@@ -660,4 +681,4 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
            "fit_flowcurve", "fit_gamma", "FitError",
-           "dem_collide", "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]
+           "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]

@@ -103,3 +103,45 @@ def test_collide_refuses_what_the_cli_refuses(cli_run):
     refused = cli_run("dem", "collide", "--speed", "1e30")
     assert refused.returncode == 2
     assert refused.stderr.strip() == "rheochaos: error: " + str(python_error.value)
+
+
+def test_particle_stresses_of_a_checkpoint(tmp_path):
+    import h5py
+    import numpy as np
+
+    # a one-cell stress map at the final time is the area-weighted mean over the free disks
+    rheochaos.dem_stress(sigma=0.02, t_end=2.0, fields_every=1.0, map_cells=1, output=tmp_path / "a", **SYSTEM)
+    d = rheochaos.dem_particles(tmp_path / "a")
+    assert d["protocol"] == "walls" and d["time"] == pytest.approx(2.0)
+    assert d["x"].size == d["sigma_xy"].size == d["group"].size == d["area"].size > SYSTEM["particles"] / 2
+    free = d["group"] == 0
+    y0, y1 = d["y_range"]
+    area = d["lx"] * (y1 - y0)
+    assert d["area"][free].sum() == pytest.approx(area, rel=1e-12)
+    with h5py.File(tmp_path / "a" / "stress_maps.h5", "r") as f:
+        assert f["t"][-1] == pytest.approx(d["time"], abs=1e-9)
+        cell = f["sigma_xy"][-1, 0, 0]
+    mean = (d["area"][free] * d["sigma_xy"][free]).sum() / area
+    assert mean == pytest.approx(cell, rel=1e-12)
+    assert np.ptp(d["sigma_xy"][free]) > 0
+
+
+def test_particle_snapshots_at_chosen_times_follow_the_uninterrupted_run(tmp_path):
+    import numpy as np
+
+    rheochaos.dem_stress(sigma=0.02, t_end=1.0, output=tmp_path / "pieces", **SYSTEM)
+    first = rheochaos.dem_particles(tmp_path / "pieces" / "checkpoint.h5")
+    rheochaos.dem_stress(sigma=0.02, t_end=2.0, output=tmp_path / "pieces", resume=True, **SYSTEM)
+    rheochaos.dem_stress(sigma=0.02, t_end=2.0, output=tmp_path / "whole", **SYSTEM)
+    a, b = rheochaos.dem_particles(tmp_path / "pieces"), rheochaos.dem_particles(tmp_path / "whole")
+    assert first["time"] == pytest.approx(1.0) and a["time"] == b["time"] == pytest.approx(2.0)
+    for key in ("x", "y", "sigma_xy", "pressure"):
+        np.testing.assert_array_equal(a[key], b[key])
+
+
+def test_particle_stresses_refuse_what_is_not_a_dem_checkpoint(tmp_path):
+    with pytest.raises(ValueError, match="does not exist"):
+        rheochaos.dem_particles(tmp_path / "nothing")
+    rheochaos.integrate(t_end=1.0, points=16, output=tmp_path / "model")
+    with pytest.raises(ValueError):
+        rheochaos.dem_particles(tmp_path / "model")

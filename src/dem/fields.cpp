@@ -9,24 +9,6 @@
 namespace rheochaos::dem {
 namespace {
 
-struct Extent {
-  double y0, y1;
-};
-
-Extent gradient_extent(const Simulation& sim) {
-  const auto& p = sim.particles();
-  if (sim.box().periodic_y) return {0.0, sim.box().ly};
-  double lo = std::numeric_limits<double>::lowest(), hi = std::numeric_limits<double>::max();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.group[i] == Group::frozen) lo = std::max(lo, p.y[i] + p.radius[i]);
-    if (p.group[i] == Group::wall) hi = std::min(hi, p.y[i] - p.radius[i]);
-  }
-  if (lo == std::numeric_limits<double>::lowest() || hi == std::numeric_limits<double>::max() || hi <= lo) {
-    return {0.0, sim.box().ly};
-  }
-  return {lo, hi};
-}
-
 // per-bin accumulation of the pressure tensor (xx, xy, yx, yy) times area, and contact counts
 struct Accumulator {
   std::vector<double> pxx, pxy, pyx, pyy, contacts, sliding;
@@ -69,12 +51,29 @@ void accumulate(const Simulation& sim, const BinOf& bin_of, double rate_profile,
   }
 }
 
-double profile_rate(const Simulation& sim, const Extent& e) {
-  if (sim.box().periodic_y) return sim.box().rate;
-  return (e.y1 > e.y0) ? sim.wall().velocity / (e.y1 - e.y0) : 0.0;
-}
+GradientExtent gradient_extent(const Simulation& sim) { return dem::gradient_extent(sim.particles(), sim.box()); }
+
+double profile_rate(const Simulation& sim, const GradientExtent& e) { return dem::profile_rate(sim.box(), sim.wall(), e); }
 
 }  // namespace
+
+GradientExtent gradient_extent(const Particles& p, const Box& box) {
+  if (box.periodic_y) return {0.0, box.ly};
+  double lo = std::numeric_limits<double>::lowest(), hi = std::numeric_limits<double>::max();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.group[i] == Group::frozen) lo = std::max(lo, p.y[i] + p.radius[i]);
+    if (p.group[i] == Group::wall) hi = std::min(hi, p.y[i] - p.radius[i]);
+  }
+  if (lo == std::numeric_limits<double>::lowest() || hi == std::numeric_limits<double>::max() || hi <= lo) {
+    return {0.0, box.ly};
+  }
+  return {lo, hi};
+}
+
+double profile_rate(const Box& box, const WallDrive& wall, const GradientExtent& e) {
+  if (box.periodic_y) return box.rate;
+  return (e.y1 > e.y0) ? wall.velocity / (e.y1 - e.y0) : 0.0;
+}
 
 Profiles gradient_profiles(const Simulation& sim, int bins) {
   if (bins < 2) throw std::invalid_argument("profiles need at least 2 bins, got " + std::to_string(bins));

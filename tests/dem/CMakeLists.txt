@@ -1,4 +1,4 @@
-rheochaos_add_test(test_dem_unit unit test_dem_contact.cpp test_dem_neighbors.cpp)
+rheochaos_add_test(test_dem_unit unit test_dem_contact.cpp test_dem_neighbors.cpp test_dem_particle_stress.cpp)
 rheochaos_add_test(test_dem_collision validation test_dem_collision.cpp)
 rheochaos_add_test(test_dem_dynamics integration test_dem_dynamics.cpp)
 rheochaos_add_test(test_dem_protocols integration test_dem_protocols.cpp)

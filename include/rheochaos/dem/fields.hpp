@@ -9,6 +9,16 @@
 
 namespace rheochaos::dem {
 
+// Where the free disks live across the gradient direction: [0, ly) for a periodic box,
+// otherwise from the frozen layer's top face to the wall layer's bottom face (the whole box if
+// there are no layers). The kinetic stresses are measured against the linear velocity profile
+// of rate profile_rate: the box's shear rate, or the wall's velocity over that gap.
+struct GradientExtent {
+  double y0, y1;
+};
+[[nodiscard]] GradientExtent gradient_extent(const Particles& p, const Box& box);
+[[nodiscard]] double profile_rate(const Box& box, const WallDrive& wall, const GradientExtent& e);
+
 // Profiles across the gradient direction (bins in y over the box, or over the free layer of
 // the walls geometry): σ_xy(y), pressure p(y), fraction of contacts at the Coulomb limit w(y)
 // (a contact counts half in each of its particles' bins), mean velocity v_x(y), and

@@ -17,11 +17,11 @@
 #
 # **Parameters**: μ = 2; dt = min(0.05, t/40) with t the closed-form contact time of each (k, η)
 # (k = 10: dt = 0.018); per rate a strain of 1 after a transient of 0.3; error bars: batch means
-# over 10 blocks. **Size**: `full` N = 2000 disks, rates 10⁻³ … 0.3 (six); `small` (CI) N = 100,
+# over 10 blocks. **Size**: `full` N = 1000 disks, rates 10⁻³ … 0.3 (six); `small` (CI) N = 100,
 # two rates, strain 0.2.
 # **Differs from the paper**: the paper's flow curves are for N = 8000 and do not state the run
-# lengths or whether they are rate- or stress-controlled; N = 2000 and a strain of 1 per rate are
-# what a notebook run of a few minutes affords (the full size ran in the time printed at the end,
+# lengths or whether they are rate- or stress-controlled; N = 1000 and a strain of 1 per rate are
+# what a notebook run of a few minutes affords (N = 2000 took 21 min on the loaded machine) (the full size ran in the time printed at the end,
 # 2-core machine). The paper's "scaled" k curves are drawn here in the contact's own units — σ/k
 # against γ̇/√k (time unit √(m/k), m = 1, lengths in diameters) — which is this notebook's reading
 # of "scaled", not a formula the paper states.
@@ -38,7 +38,7 @@ import rheochaos
 
 full = os.environ.get("RHEOCHAOS_NOTEBOOK_SIZE", "full") == "full"
 if full:
-    particles, rates, strain, transient = 2000, [1e-3, 3e-3, 0.01, 0.03, 0.1, 0.3], 1.0, 0.3
+    particles, rates, strain, transient = 1000, [1e-3, 3e-3, 0.01, 0.03, 0.1, 0.3], 1.0, 0.3
 else:
     particles, rates, strain, transient = 100, [0.03, 0.1], 0.2, 0.05
 started = time.monotonic()
@@ -153,9 +153,29 @@ if full:  # the README's copy
     fig.savefig("figures/appendix_flow_curves.png", dpi=100)
 
 # %% [markdown]
-# What the full run shows is in the printed lines above (σ_xy at each imposed rate) and the three
-# panels; see the closing cell's notes in the export for how they compare with the paper's
-# appendix.
+# The local slope d ln σ/d ln γ̇ of each curve between neighbouring rates: 2 is Bagnold's
+# inertial scaling, a slope near 0 a yield stress, a jump of σ between two rates (a slope well
+# above 2) the discontinuous shear thickening of the paper's appendix figures.
+
+# %%
+for (key, v), (rate, sig, err) in curves.items():
+    slopes = np.diff(np.log(sig)) / np.diff(np.log(rate))
+    print(f"{key:>3} = {v:<4g}: " + "  ".join(f"{s:5.2f}" for s in slopes))
+
+# %% [markdown]
+# What the full run shows (the printed lines are the data):
+# - k: in the contact's units the four curves lie close together over the whole range — at this
+#   N and rate spacing varying k acts mostly as a change of units;
+# - η: less damping lowers the stress, most at the lowest rates (a factor of about 2 at 10⁻³
+#   between η = 0.1 and 1), least around γ̇ = 0.1;
+# - φ: the loosest packing (φ = 0.78) is inertial (Bagnold, slope ≈ 2) at the lowest rates, the
+#   densest (φ = 0.81) flattens towards a yield stress, φ = 0.79–0.80 lie between — the
+#   crossover the appendix describes;
+# - no curve jumps between neighbouring rates (no slope well above 2): the paper's
+#   discontinuity, and how k and η shift it, is not resolved by six rates a factor 3 apart at
+#   N = 1000, nor by rate control of a small system, which averages over the unstable branch
+#   (the paper's Fig. 1 uses stress control; see notebook 01). A finer rate grid around
+#   γ̇ ≈ 10⁻³ … 10⁻², larger N and longer strains are the next step.
 
 # %%
 print(f"run time {time.monotonic() - started:.1f} s")

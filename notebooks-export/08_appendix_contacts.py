@@ -148,7 +148,7 @@ for ax, (key, values, symbol, title) in zip(axes, panels):
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
 fig.suptitle(f"DEM flow curves, rate control, N = {particles}, μ = 2")
-if full:  # the README's copy
+if full:  # a copy beside the other figures
     os.makedirs("figures", exist_ok=True)
     fig.savefig("figures/appendix_flow_curves.png", dpi=100)
 
@@ -164,13 +164,14 @@ for (key, v), (rate, sig, err) in curves.items():
 
 # %% [markdown]
 # What the full run shows (the printed lines are the data):
-# - k: in the contact's units the four curves lie close together over the whole range — at this
-#   N and rate spacing varying k acts mostly as a change of units;
-# - η: less damping lowers the stress, most at the lowest rates (a factor of about 2 at 10⁻³
-#   between η = 0.1 and 1), least around γ̇ = 0.1;
-# - φ: the loosest packing (φ = 0.78) is inertial (Bagnold, slope ≈ 2) at the lowest rates, the
-#   densest (φ = 0.81) flattens towards a yield stress, φ = 0.79–0.80 lie between — the
-#   crossover the appendix describes;
+# - k: in the contact's units the four curves lie close together — at this N and rate spacing
+#   varying k acts mostly as a change of units; the stiffest (k = 10) reaches the lowest scaled
+#   rates, where its slope is the steepest (≈ 0.9);
+# - η: less damping lowers the stress, most at the lowest rate (a factor of about 2 at 10⁻³
+#   between η = 0.1 and 1), by 10–20 % at the higher rates;
+# - φ: the loosest packing (φ = 0.78) is the steepest at the lowest rates (slope ≈ 1.4, towards
+#   Bagnold's 2), the densest (φ = 0.81) flattens towards a yield stress (slope ≈ 0.3), φ =
+#   0.79–0.80 lie between — the crossover the appendix describes;
 # - no curve jumps between neighbouring rates (no slope well above 2): the paper's
 #   discontinuity, and how k and η shift it, is not resolved by six rates a factor 3 apart at
 #   N = 1000, nor by rate control of a small system, which averages over the unstable branch

@@ -90,6 +90,7 @@ swept = rheochaos.sweep(x="phi:0.79:0.818:16", y="sigma:1e-3:1:16:log", length=1
                         scheme="fd2", max_steps=20000, threads=1, output=scratch, resume=True)
 print(f"{swept['resumed']} rows read, {swept['computed']} computed; classes: {swept['classes']}")
 rows = swept["rows"]
+shutil.rmtree(scratch)
 ix, iy = rows["ix"].astype(int), rows["iy"].astype(int)
 phis, sigmas = np.zeros(ix.max() + 1), np.zeros(iy.max() + 1)
 phis[ix], sigmas[iy] = rows["phi"], rows["sigma"]

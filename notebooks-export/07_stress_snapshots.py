@@ -31,6 +31,7 @@
 
 # %%
 import os
+import shutil
 import tempfile
 import time
 from pathlib import Path
@@ -40,6 +41,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import HTML, display
 from matplotlib import animation
+from matplotlib.collections import EllipseCollection
 
 import rheochaos
 
@@ -133,8 +135,6 @@ plt.show()
 # them over a few diameters.
 
 # %%
-from matplotlib.collections import EllipseCollection
-
 free_all = np.concatenate([d["sigma_xy"][d["group"] == 0] for d in disks])
 dmax = float(np.percentile(np.abs(free_all), 98)) or 1.0
 fig, axes = plt.subplots(1, 4, figsize=(13, 3.9), constrained_layout=True)
@@ -205,4 +205,6 @@ plt.close(fig)
 #   draws one frame of a run directory from the command line.
 
 # %%
+if not full:  # CI: leave nothing behind (a full run keeps run_dir, to extend it with resume=True)
+    shutil.rmtree(run_dir)
 print(f"run time {time.monotonic() - started:.1f} s")

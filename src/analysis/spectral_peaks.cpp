@@ -53,6 +53,7 @@ PeakAnalysis find_peaks(const Spectrum& s, const PeakOptions& o) {
   base::require_positive("peak prominence", o.min_prominence);
   base::require_non_negative("peak relative power", o.min_relative_power);
   base::require_positive("peak tolerance", o.tolerance);
+  base::require_positive("peak ratio tolerance", o.ratio_tolerance);
   if (o.max_denominator < 1 || o.max_subharmonic < 1) {
     throw std::invalid_argument("peak max_denominator and max_subharmonic must be >= 1");
   }
@@ -81,6 +82,7 @@ PeakAnalysis find_peaks(const Spectrum& s, const PeakOptions& o) {
       std::max_element(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.c < b.c; }) - peaks.begin());
   result.omega_peak = peaks[dominant].omega;
   const double tol = o.tolerance * s.resolution;
+  const double ratio_tol = o.ratio_tolerance * s.resolution;
 
   // The fundamental: the lowest ω_d/n (n ≤ max_subharmonic) at which there is a peak.
   std::size_t fundamental = dominant;
@@ -110,7 +112,7 @@ PeakAnalysis find_peaks(const Spectrum& s, const PeakOptions& o) {
     if (peaks[i].harmonic != 0 || bases.size() >= 3) continue;
     bool explained = false;
     for (std::size_t a = 0; a < bases.size() && !explained; ++a) {
-      if (commensurate(peaks[i].omega, peaks[bases[a]].omega, o.max_denominator, tol)) explained = true;
+      if (commensurate(peaks[i].omega, peaks[bases[a]].omega, o.max_denominator, ratio_tol)) explained = true;
       for (std::size_t b = a + 1; b < bases.size() && !explained; ++b) {
         for (int m = -4; m <= 4 && !explained; ++m) {
           for (int n = -4; n <= 4 && !explained; ++n) {

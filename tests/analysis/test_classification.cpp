@@ -116,6 +116,22 @@ TEST(Classification, TorusOfIncommensurateSinesIsQuasiPeriodic) {
             DynamicsClass::quasi_periodic);
 }
 
+TEST(Classification, TorusAtOnePointSevenAndRootFiveTimesThatIsQuasiPeriodic) {
+  // The pair the spectral peaks call incommensurate (test_spectral_peaks.cpp), sampled as a
+  // classification samples: 20 and 60 points per shorter period, over t = 500 and 2000.
+  const double w1 = 1.7, w2 = w1 * std::sqrt(5.0);
+  for (const double dt : {2 * pi / w2 / 20, 2 * pi / w2 / 60}) {
+    for (const double t : {500.0, 2000.0}) {
+      const auto x = sampled([&](double s) { return std::sin(w1 * s) + 0.6 * std::sin(w2 * s + 0.3); }, dt,
+                             static_cast<int>(t / dt));
+      SCOPED_TRACE("dt = " + std::to_string(dt) + ", t = " + std::to_string(t));
+      const auto c = analysis::classify(dt, x, {}, analysis::LyapunovEstimate{0.0005, 0.001});
+      EXPECT_EQ(c.kind, DynamicsClass::quasi_periodic);
+      EXPECT_FALSE(c.period.has_value());
+    }
+  }
+}
+
 TEST(Classification, LorenzIsChaoticByTheZeroOneTestAndByItsExponent) {
   const auto x = lorenz_x(0.05, 8000);
   const auto c = analysis::classify(0.05, x);

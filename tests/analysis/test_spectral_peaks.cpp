@@ -95,3 +95,35 @@ TEST(SpectralPeaks, AveragedNoiseHasNoPeaks) {
   ASSERT_EQ(q.peaks.size(), 1u);
   EXPECT_NEAR(*q.omega_peak, 3.0, 0.1 * welch_spectrum(x, dt, o).resolution);
 }
+
+TEST(SpectralPeaks, SinesAtOnePointSevenAndItsRootFiveMultipleAreAnIncommensuratePair) {
+  // √5 = 2.2360… is 0.0139 from 9/4: a ratio test that is looser than the peaks' accuracy calls
+  // it commensurate on a short series (T = 205 here, resolution 0.031).
+  const double w1 = 1.7, w2 = w1 * std::sqrt(5.0);
+  for (const std::size_t samples : {std::size_t{4096}, std::size_t{10000}, n, std::size_t{65536}}) {
+    for (const double a2 : {0.6, 1.4}) {
+      const auto s = hann_periodogram(test::tones(samples, dt, {{w1, 1.0}, {w2, a2, 0.3}}));
+      const auto p = find_peaks(s);
+      SCOPED_TRACE("N = " + std::to_string(samples) + ", amplitude " + std::to_string(a2));
+      ASSERT_EQ(p.peaks.size(), 2u);
+      EXPECT_NEAR(p.peaks[0].omega, w1, 0.05 * s.resolution);
+      EXPECT_NEAR(p.peaks[1].omega, w2, 0.05 * s.resolution);
+      EXPECT_FALSE(p.harmonic_series());
+      ASSERT_EQ(p.incommensurate_pairs.size(), 1u);
+      EXPECT_EQ(p.incommensurate_pairs[0], std::make_pair(std::size_t{0}, std::size_t{1}));
+      EXPECT_TRUE(p.peaks[0].independent && p.peaks[1].independent);
+    }
+  }
+}
+
+TEST(SpectralPeaks, NearbyLowOrderRatiosStayCommensurate) {
+  // Lines at exactly p/q ratios (q ≤ 6) on the same short series are not a torus.
+  const double w = 1.7;
+  for (const double ratio : {9.0 / 4.0, 11.0 / 5.0, 7.0 / 3.0, 13.0 / 6.0, 5.0 / 2.0, 4.0 / 3.0, 7.0 / 5.0}) {
+    const auto s = hann_periodogram(test::tones(4096, dt, {{w, 1.0}, {ratio * w, 0.6, 0.3}}));
+    const auto p = find_peaks(s);
+    SCOPED_TRACE("ratio " + std::to_string(ratio));
+    EXPECT_EQ(p.peaks.size(), 2u);
+    EXPECT_TRUE(p.incommensurate_pairs.empty());
+  }
+}

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -57,6 +58,41 @@ TEST(SweepRows, CellsRoundTripBitForBit) {
   EXPECT_EQ(std::bit_cast<std::uint64_t>(back.lambda1), std::bit_cast<std::uint64_t>(row->lambda1));
   EXPECT_EQ(std::bit_cast<std::uint64_t>(back.mean_gdot), std::bit_cast<std::uint64_t>(row->mean_gdot));
   EXPECT_EQ(sweep::to_cells(back).size(), sweep::row_columns().size());
+}
+
+// A point whose run throws is that point's failed row, and the sweep goes on (the catch in
+// run_task): a fixed sample interval of 4 leaves 2–5 samples in the averaging window, and the
+// classification refuses such a series with std::invalid_argument — how a 32 × 32 sweep died at
+// φ = 0.8144 before the automatic interval was capped. A stopped run is no row.
+TEST(SweepRows, AThrowingPointIsAFailedRowAndAStoppedOneNoRow) {
+  auto settings = rheochaos::testing::tiny_sweep();
+  settings.classification.sample_interval = 4;
+  const auto row = sweep::run_task(settings, 1);
+  ASSERT_TRUE(row.has_value());
+  EXPECT_EQ(row->status, "failed");
+  EXPECT_EQ(row->kind, "failed");
+  EXPECT_NE(row->notes.find("too short to classify"), std::string::npos) << row->notes;
+  EXPECT_TRUE(std::isnan(row->lambda1));
+  EXPECT_TRUE(std::isnan(row->mean_gdot));
+  EXPECT_EQ(row->phi, 0.8);
+  EXPECT_EQ(row->sigma, 0.05);
+
+  // An integration failure (a std::runtime_error: the step budget) is one too.
+  auto budget = rheochaos::testing::tiny_sweep();
+  budget.classification.lyapunov.integrator.max_steps = 2;
+  const auto over = sweep::run_task(budget, 0);
+  ASSERT_TRUE(over.has_value());
+  EXPECT_EQ(over->status, "failed");
+
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(sweep::run_task(settings, 1, &stop).has_value());
+
+  // The sweep writes every point's failed row and completes.
+  const auto dir = rheochaos::testing::temp_dir("sweep-failed-rows");
+  const auto summary = sweep::run_sweep(settings, output_in(dir), 2);
+  EXPECT_TRUE(summary.complete);
+  EXPECT_EQ(summary.computed, 4u);
+  EXPECT_EQ(summary.classes.at("failed"), 4u);
 }
 
 TEST(SweepRun, TwoThreadsWriteTheSerialFile) {

@@ -20,8 +20,14 @@ struct PeakOptions {
   // Two frequencies agree (ω ≈ nω₀, or ω ≈ mω₁ + nω₂) within tolerance × the spectrum's
   // resolution 2π/T.
   double tolerance = 1.0;
-  // A frequency ratio close to p/q with q ≤ max_denominator counts as commensurate.
+  // A frequency ratio close to p/q with q ≤ max_denominator counts as commensurate: qω and
+  // pω_base agree within (p + q)/2 × ratio_tolerance × the resolution. Not the looser
+  // `tolerance`: the refined frequencies of a windowed line are good to a few hundredths of a
+  // resolution, and with a whole resolution, ratios near enough a p/q of q ≤ 6 are "commensurate"
+  // on a short series (1.7 and 1.7√5: √5 is 0.0139 from 9/4, merged below T ≈ 430 with 1,
+  // T ≈ 110 with 0.25).
   int max_denominator = 6;
+  double ratio_tolerance = 0.25;
   // The fundamental may lie this many times below the dominant peak (period doubling etc.).
   int max_subharmonic = 4;
 };

@@ -30,9 +30,11 @@ struct Row {
   bool operator==(const Row&) const = default;
 };
 
-// Runs and classifies one task. A run that cannot be integrated (std::runtime_error) is a row
-// with status "failed" and the reason in notes. Empty if `stop` ended the run (the task is not
-// done). Bad settings throw std::invalid_argument (validate() first).
+// Runs and classifies one task. Any std::exception from the run or its classification (a run
+// that cannot be integrated or exceeds the step budget, a series the classification refuses) is
+// a row with status "failed" and the reason in notes. Empty if `stop` ended the run (the task is
+// not done). A point the model cannot take throws std::invalid_argument before the run
+// (validate() first).
 [[nodiscard]] std::optional<Row> run_task(const Settings& settings, std::size_t task,
                                           const std::atomic<bool>* stop = nullptr);
 

@@ -9,7 +9,7 @@
 set -euo pipefail
 out=${1:?usage: $0 OUTDIR}
 bin=${RHEOCHAOS:-build/bin/rheochaos}
-flags=(--x phi:0.79:0.8:4 --y sigma:0.01:0.3:4:log --length 10 --points 128 --gamma 1e-3 --scheme fd2 --json)
+flags=(--x phi:0.795:0.7975:4 --y sigma:0.06:0.3:4:log --length 10 --points 128 --gamma 1e-3 --scheme fd2 --json)
 mkdir -p "$out"
 run() {  # name, command...
   local name=$1; shift

@@ -32,11 +32,13 @@ struct CurveInput {
   std::optional<std::string> file;
   std::optional<double> phi;
   std::optional<InputArray> sigma, gdot, sigma_err, gdot_err;
+  std::optional<std::vector<bool>> jammed;  // one flag per point: a constraint g(sigma) <= 0
 };
 
-fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated, std::size_t& dropped) {
+fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated,
+                        std::optional<double> jammed_below, std::size_t& dropped) {
   if (in.file) {  // as the CLI reads it
-    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated}, &dropped);
+    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated, jammed_below}, &dropped);
   }
   if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
   fit::FlowCurveData d;
@@ -48,6 +50,11 @@ fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unes
     d.gdot_err = values(in.gdot_err, "gdot_err");
   }
   if (in.phi) d.phi = *in.phi;
+  if (in.jammed) {
+    if (in.jammed->size() != d.sigma.size()) throw std::invalid_argument("jammed needs one flag per point");
+    d.jammed = *in.jammed;
+  }
+  if (jammed_below) d.mark_jammed_below(*jammed_below);
   if (drop_unestimated) dropped += d.drop_unestimated_errors();
   return d;
 }
@@ -62,27 +69,31 @@ void bind_fit(py::module_& m) {
       .def_readwrite("sigma", &CurveInput::sigma)
       .def_readwrite("gdot", &CurveInput::gdot)
       .def_readwrite("sigma_err", &CurveInput::sigma_err)
-      .def_readwrite("gdot_err", &CurveInput::gdot_err);
+      .def_readwrite("gdot_err", &CurveInput::gdot_err)
+      .def_readwrite("jammed", &CurveInput::jammed);
 
   m.def(
       "_fit_flowcurve",
       [](const std::vector<CurveInput>& curves, bool ignore_errors, bool drop_unestimated, bool no_law,
-         std::optional<double> density) {
+         std::optional<double> density, std::optional<double> jammed_below, std::optional<double> constraint_tolerance) {
         if (curves.empty()) throw std::invalid_argument("no flow curve given");
         std::vector<fit::FlowCurveData> data;
         std::size_t dropped = 0;
-        for (const auto& c : curves) data.push_back(load(c, ignore_errors, drop_unestimated, dropped));
+        for (const auto& c : curves) data.push_back(load(c, ignore_errors, drop_unestimated, jammed_below, dropped));
+        fit::FlowCurveStudySettings settings{!no_law, density, {}};
+        settings.fit.constraint_tolerance = constraint_tolerance;
         std::optional<fit::FlowCurveStudy> s;
         {
           py::gil_scoped_release release;
-          s = fit::study_flow_curves(data, {!no_law, density});
+          s = fit::study_flow_curves(data, settings);
         }
         auto result = to_python(reports::to_json(s->flow, s->law_or_null(), s->units)).cast<py::dict>();
         result["valid_model"] = s->flow.valid_model();
         result["dropped_unestimated"] = dropped;
         return result;
       },
-      py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"));
+      py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"),
+      py::arg("jammed_below"), py::arg("constraint_tolerance"));
 
   m.def(
       "_fit_gamma",

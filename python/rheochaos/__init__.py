@@ -382,7 +382,7 @@ def _curve_input(curve: Any, phi: Optional[float]) -> Any:
     if isinstance(curve, (str, os.PathLike)):
         c.file = os.fspath(curve)
     elif isinstance(curve, dict):
-        unknown = sorted(set(curve) - {"sigma", "gdot", "sigma_err", "gdot_err", "phi"})
+        unknown = sorted(set(curve) - {"sigma", "gdot", "sigma_err", "gdot_err", "phi", "jammed"})
         if unknown:
             raise TypeError(f"unknown flow-curve key(s): {', '.join(unknown)}")
         for key in ("sigma", "gdot", "sigma_err", "gdot_err"):
@@ -390,6 +390,8 @@ def _curve_input(curve: Any, phi: Optional[float]) -> Any:
                 setattr(c, key, np.ascontiguousarray(curve[key], dtype=float))
         if curve.get("phi") is not None:
             c.phi = curve["phi"]
+        if curve.get("jammed") is not None:
+            c.jammed = [bool(j) for j in curve["jammed"]]
     else:
         raise TypeError(f"a flow curve is a file path or a dict of arrays (sigma, gdot, ...), not {type(curve).__name__}")
     if phi is not None:
@@ -398,7 +400,8 @@ def _curve_input(curve: Any, phi: Optional[float]) -> Any:
 
 
 def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, ignore_errors: bool = False,
-                  drop_unestimated: bool = False, no_law: bool = False, density: Optional[float] = None) -> dict:
+                  drop_unestimated: bool = False, no_law: bool = False, density: Optional[float] = None,
+                  jammed_below: Optional[float] = None, constraint_tolerance: Optional[float] = None) -> dict:
     """Fits the flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2 to measured curves, a per
     curve and b, c shared, as ``rheochaos fit flowcurve --json``: sources, phi, a, a_err, b,
     b_err, c, c_err, sigma_c, chi2, chi2_dof, dof, points, converged, why, correlation,
@@ -411,7 +414,11 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
     gdot_err]) or a dict of arrays sigma, gdot (and sigma_err, gdot_err, phi). ``phi``: the
     packing fraction of each curve, in order (default: the file's '# phi:' line).
     ``ignore_errors``: unit weights; ``drop_unestimated``: drop points whose error is NaN;
-    ``no_law``: no a(phi) law. Raises ValueError for bad data, FitError (with ``.result``) when
+    ``no_law``: no a(phi) law. Jammed points (the file's ``jammed`` column, a dict's ``jammed``
+    flags, or every point with rate <= ``jammed_below``) enter as constraints g(sigma) <= 0 held
+    to ``constraint_tolerance`` (default 1e-3 x the median flowing rate), as ``--jammed-below``
+    and ``--constraint-tolerance``; the result lists them (``constraints``,
+    ``active_constraints``). Raises ValueError for bad data, FitError (with ``.result``) when
     the fit gives no valid model.
     """
     import warnings
@@ -424,7 +431,8 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
         if len(phi) != len(curves):
             raise ValueError(f"phi given {len(phi)} times for {len(curves)} curves (give it once per curve, in order)")
     inputs = [_curve_input(c, None if phi is None else phi[k]) for k, c in enumerate(curves)]
-    result = _core._fit_flowcurve(inputs, bool(ignore_errors), bool(drop_unestimated), bool(no_law), density)
+    result = _core._fit_flowcurve(inputs, bool(ignore_errors), bool(drop_unestimated), bool(no_law), density,
+                                  jammed_below, constraint_tolerance)
     if result["dropped_unestimated"]:
         warnings.warn(f"dropped {result['dropped_unestimated']} point(s) whose error is nan", stacklevel=2)
     if not result["valid_model"]:

@@ -92,6 +92,29 @@ def test_fit_flowcurve_recovers_the_model_and_is_the_cli_json(cli, tmp_path):
     assert from_arrays["a"] == pytest.approx(from_files["a"], rel=1e-9)
 
 
+def test_fit_flowcurve_jammed_points_are_constraints_as_in_the_cli(cli, tmp_path):
+    # s-shaped (a = 0.3, b = c = 1): the points where g < 0 are at rest, flagged or found by rate.
+    sigma = np.array([0.01, 0.02, 0.04, 0.07, 0.2, 0.35, 0.5, 0.8, 1.1, 1.5, 2.0])
+    g = 0.3 * np.sqrt(sigma) - sigma + sigma**2
+    jammed = g < 0
+    gdot = np.where(jammed, 0.0, g)
+    err = np.where(jammed, 0.0, 0.02 * g)
+    path = tmp_path / "rate.csv"
+    with open(path, "w", encoding="utf-8") as f:
+        f.write("sigma,gdot,gdot_err\n")
+        for row in zip(sigma, gdot, err):
+            f.write(",".join(repr(float(x)) for x in row) + "\n")
+    by_rate = rheochaos.fit_flowcurve([path], phi=[0.81], jammed_below=1e-9)
+    ref = cli("fit", "flowcurve", str(path), "--phi", "0.81", "--jammed-below", "1e-9")
+    assert_same(*cli_fields(by_rate, ref))
+    assert len(by_rate["constraints"]) == 3 and all(k["g"] < 0 for k in by_rate["constraints"])
+    assert by_rate["a"][0] == pytest.approx(0.3, rel=1e-5)
+    by_flag = rheochaos.fit_flowcurve(dict(sigma=sigma, gdot=gdot, gdot_err=err, jammed=jammed, phi=0.81))
+    assert by_flag["a"][0] == pytest.approx(by_rate["a"][0], rel=1e-9) and by_flag["points"] == 8
+    with pytest.raises(ValueError, match="jammed"):
+        rheochaos.fit_flowcurve(dict(sigma=sigma, gdot=gdot, jammed=jammed[:-1], phi=0.81))
+
+
 def test_fit_flowcurve_bad_data():
     good = model_curves((0.78,))[0]
     with pytest.raises(ValueError, match="sigma"):

@@ -93,10 +93,7 @@ int run_export(const Options& o) {
   if (o.common.output_dir.empty()) throw std::invalid_argument("export-lammps needs --output DIR");
   const auto run = o.request.make_run(dem::ShearProtocol{});
   const auto f = rec::export_lammps_files(o.common.output_dir, run.system, run.numerics, o.request.lammps);
-  json j{{"data", f.data.string()}, {"input", f.input.string()}, {"steps", f.steps}, {"particles", f.particles}};
-  if (f.configuration) j["configuration"] = f.configuration->string();
-  if (f.gap) j["gap"] = *f.gap;
-  if (o.common.json) return print_json(j), 0;
+  if (o.common.json) return print_json(reports::to_json(f)), 0;
   std::printf("wrote %s and %s (%llu steps); run: cd %s && lmp -in in.dem\n", f.input.c_str(), f.data.c_str(),
               static_cast<unsigned long long>(f.steps), o.common.output_dir.c_str());
   return 0;
@@ -104,16 +101,8 @@ int run_export(const Options& o) {
 
 int run_thermo(const Options& o) {
   const auto& r = o.request;
-  const dem::ThermoTable table = rec::read_lammps_log(r.log);
-  const auto summary = rec::thermo_summary(table, r.transient, r.blocks);
-  if (!o.common.output_dir.empty()) {
-    auto meta = io::provenance();
-    meta.emplace_back("source", "LAMMPS log " + r.log);
-    rec::write_thermo_files(prepare_output_dir(o.common.output_dir), table, meta);
-  }
-  json j = reports::to_json(summary.fields);
-  j["columns"] = table.columns;
-  return report(summary, j, o.common);
+  const auto thermo = rec::read_lammps_thermo(r.log, r.transient, r.blocks, o.common.output_dir);
+  return report(thermo.summary, reports::to_json(thermo), o.common);
 }
 
 int run_collide(const Options& o) {

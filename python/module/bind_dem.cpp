@@ -172,6 +172,44 @@ void bind_dem(py::module_& m) {
         throw std::invalid_argument("dem command '" + command + "' is not shear | flowcurve | stress");
       },
       py::arg("command"), py::arg("args"), py::arg("output"), py::arg("resume"), py::arg("force"), py::arg("observer"));
+
+  m.def(
+      "_dem_export_lammps",
+      [](DemArgs a, const std::string& output, std::optional<double> rate, std::optional<double> strain,
+         std::optional<std::uint64_t> thermo_every, std::optional<double> sigma, std::optional<double> t_end,
+         std::optional<double> layer) {
+        if (output.empty()) throw std::invalid_argument("export_lammps needs output=DIR");
+        auto& l = a.lammps;
+        l.rate = rate.value_or(l.rate);
+        l.strain = strain.value_or(l.strain);
+        l.thermo_every = thermo_every.value_or(l.thermo_every);
+        l.sigma = sigma;
+        l.t_end = t_end.value_or(l.t_end);
+        l.layer = layer.value_or(l.layer);
+        const auto run = a.make_run(dem::ShearProtocol{});
+        return to_python(reports::to_json(rec::export_lammps_files(output, run.system, run.numerics, l)));
+      },
+      py::arg("args"), py::arg("output"), py::arg("rate"), py::arg("strain"), py::arg("thermo_every"), py::arg("sigma"),
+      py::arg("t_end"), py::arg("layer"));
+
+  m.def(
+      "_dem_lammps_thermo",
+      [](const std::string& log, double transient, int blocks, const std::string& output) {
+        const auto thermo = rec::read_lammps_thermo(log, transient, blocks, output);
+        const auto j = reports::to_json(thermo);
+        if (!output.empty()) std::ofstream(std::filesystem::path(output) / "summary.json") << j.dump(2) << '\n';  // as the CLI
+        auto result = to_python(j).cast<py::dict>();
+        py::dict table;
+        for (std::size_t c = 0; c < thermo.table.columns.size(); ++c) {
+          std::vector<double> column;
+          for (const auto& row : thermo.table.rows) column.push_back(row.at(c));
+          table[py::str(thermo.table.columns[c])] = to_numpy(std::move(column));
+        }
+        result["table"] = table;
+        result["warnings"] = thermo.summary.warnings;
+        return result;
+      },
+      py::arg("log"), py::arg("transient"), py::arg("blocks"), py::arg("output"));
 }
 
 }  // namespace rheochaos::python

@@ -601,6 +601,42 @@ def dem_collide(k: float = 1.0, eta: float = 1.0, clip_attractive: bool = False,
     return _core._dem_collide(float(k), float(eta), bool(clip_attractive), float(speed), float(steps_per_contact))
 
 
+def dem_export_lammps(output: Union[str, "os.PathLike[str]"], rate: Optional[float] = None,
+                      strain: Optional[float] = None, thermo_every: Optional[int] = None,
+                      sigma: Optional[float] = None, t_end: Optional[float] = None, layer: Optional[float] = None,
+                      particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
+                      input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
+                      mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
+                      skin: Optional[float] = None) -> dict:
+    """A LAMMPS deck (in.dem) and data file (data.dem) in ``output`` for the same system and
+    protocol, as ``rheochaos dem export-lammps --json`` (data, input, steps, particles,
+    configuration for shear, gap for stress control): shear at ``rate`` [0.01] up to ``strain``
+    [1], thermo rows every ``thermo_every`` [20] steps; or, with ``sigma``, the stress-control deck
+    (walls, boundary layer ``layer`` [1.5] largest diameters) up to ``t_end`` [100]. The system
+    arguments are dem_shear's; None means the CLI's default. Run it with ``cd output && lmp -in
+    in.dem`` and read the log back with :func:`dem_lammps_thermo`."""
+    args = _core.DemArgs()
+    for key, value in dict(particles=particles, phi=phi, seed=seed, k=k, eta=eta, mu=mu,
+                           clip_attractive=clip_attractive, dt=dt, skin=skin).items():
+        if value is not None:
+            setattr(args, key, value)
+    if input is not None:
+        args.input = os.fspath(input)
+    return _core._dem_export_lammps(args, os.fspath(output), rate, strain, thermo_every, sigma, t_end, layer)
+
+
+def dem_lammps_thermo(log: Union[str, "os.PathLike[str]"], transient: float = 0.0, blocks: int = 10,
+                      output: Optional[str] = None) -> dict:
+    """A LAMMPS log's thermo table read back, as ``rheochaos dem lammps-thermo LOG --json``: the
+    shear stress block-averaged (``blocks``) after ``transient`` strain (or time without a
+    v_strain column) — sigma_xy, sigma_err, sigma_xy_contact, ... — and ``columns``; plus
+    ``table`` (a NumPy array per column) and ``warnings``. With ``output=DIR`` it writes what the
+    CLI writes there (lammps_thermo.csv, time_series.csv when the log has a Time column,
+    summary.json). Raises ValueError for a file that is unreadable or holds no thermo table."""
+    return _core._dem_lammps_thermo(os.fspath(log), float(transient), int(blocks),
+                                    "" if output is None else os.fspath(output))
+
+
 def dem_particles(checkpoint: Union[str, "os.PathLike[str]"]) -> dict:
     """The disks of a DEM run's state with their stresses (``dem::particle_stresses``): the
     snapshot where the run in ``checkpoint`` (a run directory or its checkpoint.h5) ended. Run
@@ -689,4 +725,5 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
            "fit_flowcurve", "fit_gamma", "FitError",
-           "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "sweep"]
+           "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "dem_export_lammps",
+           "dem_lammps_thermo", "sweep"]

@@ -145,3 +145,29 @@ def test_particle_stresses_refuse_what_is_not_a_dem_checkpoint(tmp_path):
     rheochaos.integrate(t_end=1.0, points=16, output=tmp_path / "model")
     with pytest.raises(ValueError):
         rheochaos.dem_particles(tmp_path / "model")
+
+
+def test_lammps_export_and_thermo_are_the_cli_json(cli, tmp_path):
+    import shutil
+    import subprocess
+
+    deck = rheochaos.dem_export_lammps(tmp_path / "py", rate=0.05, strain=0.05, thermo_every=5, particles=60)
+    ref = cli("dem", "export-lammps", "--rate", "0.05", "--strain", "0.05", "--thermo-every", "5", "--particles", "60",
+              "--output", str(tmp_path / "cli"))
+    assert_same(*cli_fields(deck, ref, ignore=("data", "input", "configuration")))
+    for name in ("data.dem", "in.dem"):
+        with open(tmp_path / "py" / name, encoding="utf-8") as a, open(tmp_path / "cli" / name, encoding="utf-8") as b:
+            assert a.read() == b.read(), name
+    with pytest.raises(ValueError, match="output"):
+        rheochaos.dem_export_lammps("", particles=60)
+    lmp = shutil.which("lmp") or "/usr/bin/lmp"
+    if not os.path.exists(lmp):
+        pytest.skip("no LAMMPS (lmp) to run the deck")
+    subprocess.run([lmp, "-in", "in.dem", "-log", "log.lammps"], cwd=tmp_path / "py", check=True, capture_output=True)
+    log = tmp_path / "py" / "log.lammps"
+    thermo = rheochaos.dem_lammps_thermo(log, transient=0.01, blocks=2, output=tmp_path / "thermo")
+    ref = cli("dem", "lammps-thermo", str(log), "--transient", "0.01", "--blocks", "2")
+    assert_same(*cli_fields(thermo, ref))
+    assert set(thermo["table"]) == set(thermo["columns"]) and os.path.isfile(tmp_path / "thermo" / "lammps_thermo.csv")
+    with pytest.raises(ValueError):
+        rheochaos.dem_lammps_thermo(tmp_path / "missing.log")

@@ -141,3 +141,19 @@ DemSummary thermo_summary(const dem::ThermoTable& table, double transient, int b
 }
 
 }  // namespace rheochaos::recording
+
+namespace rheochaos::recording {
+
+LammpsThermo read_lammps_thermo(const std::filesystem::path& log, double transient, int blocks,
+                                const std::filesystem::path& output_dir) {
+  LammpsThermo out{read_lammps_log(log), {}};
+  out.summary = thermo_summary(out.table, transient, blocks);
+  if (!output_dir.empty()) {
+    auto meta = io::provenance();
+    meta.emplace_back("source", "LAMMPS log " + log.string());
+    write_thermo_files(io::create_output_directory(output_dir), out.table, meta);
+  }
+  return out;
+}
+
+}  // namespace rheochaos::recording

@@ -21,4 +21,17 @@ nlohmann::json to_json(const recording::DemSummary& summary) {
   return j;
 }
 
+nlohmann::json to_json(const recording::LammpsExportFiles& f) {
+  nlohmann::json j{{"data", f.data.string()}, {"input", f.input.string()}, {"steps", f.steps}, {"particles", f.particles}};
+  if (f.configuration) j["configuration"] = f.configuration->string();
+  if (f.gap) j["gap"] = *f.gap;
+  return j;
+}
+
+nlohmann::json to_json(const recording::LammpsThermo& thermo) {
+  auto j = to_json(thermo.summary.fields);
+  j["columns"] = thermo.table.columns;
+  return j;
+}
+
 }  // namespace rheochaos::reports

@@ -55,4 +55,13 @@ struct LammpsExportFiles {
 // (dem::thermo_samples in the DEM time-series format).
 void write_thermo_files(const std::filesystem::path& dir, const dem::ThermoTable& table, const io::Metadata& metadata);
 
+// `dem lammps-thermo LOG`: the log's thermo table, its summary and, with a directory (created if
+// needed), its files (write_thermo_files, provenance and the log named).
+struct LammpsThermo {
+  dem::ThermoTable table;
+  DemSummary summary;
+};
+[[nodiscard]] LammpsThermo read_lammps_thermo(const std::filesystem::path& log, double transient, int blocks,
+                                              const std::filesystem::path& output_dir = {});
+
 }  // namespace rheochaos::recording

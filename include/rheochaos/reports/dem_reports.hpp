@@ -4,11 +4,16 @@
 // curves have `points`, one object per completed point.
 #include <nlohmann/json.hpp>
 
+#include "rheochaos/recording/dem_files.hpp"
 #include "rheochaos/recording/dem_summary.hpp"
 
 namespace rheochaos::reports {
 
 [[nodiscard]] nlohmann::json to_json(const recording::DemSummary::Fields& fields);
 [[nodiscard]] nlohmann::json to_json(const recording::DemSummary& summary);
+// `dem export-lammps --json`: data, input, steps, particles (and configuration, gap).
+[[nodiscard]] nlohmann::json to_json(const recording::LammpsExportFiles& files);
+// `dem lammps-thermo --json`: the summary's fields and the log's columns.
+[[nodiscard]] nlohmann::json to_json(const recording::LammpsThermo& thermo);
 
 }  // namespace rheochaos::reports

@@ -27,6 +27,8 @@ BASES = {
     "fit_gamma": "dict(t=np.linspace(0.01, 0.1, 8), gdot=np.full(8, 0.2), sigma_before=0.3, sigma=0.4, phi=0.78, length=1.0, points=9)",
     "dem_collide": "dict(steps_per_contact=200.0)",
     "dem_particles": "dict(checkpoint='missing')",
+    "dem_export_lammps": "dict(output='deck', particles=60, strain=0.01)",
+    "dem_lammps_thermo": "dict(log='missing.log')",
     "dem_shear": "dict(particles=60, threads=1, strain=0.02, transient=0.01, observer=stop)",
     "dem_flowcurve": "dict(particles=60, threads=1, rates=[0.05], strain=0.02, transient=0.01, observer=stop)",
     "dem_stress": "dict(particles=100, threads=1, t_end=0.5, observer=stop)",

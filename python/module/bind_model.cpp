@@ -27,6 +27,7 @@ void bind_model(py::module_& m) {
       .def_readwrite("table_a", &model::ModelSpec::table_a)
       .def_readwrite("negative_stress", &model::ModelSpec::negative_stress)
       .def_readwrite("relaxation", &model::ModelSpec::relaxation)
+      .def_readwrite("brake_width", &model::ModelSpec::brake_width)
       .def("validate", [](const model::ModelSpec& s) { (void)s.build(); },
            "Raises ValueError naming the first bad parameter.")
       .def("describe", [](const model::ModelSpec& s) { return s.build().description(); },

@@ -104,7 +104,8 @@ std::optional<std::string> stored_run_options(const model::ModelSpec& model, con
                                     {"atol", s.atol}, {"max-step", s.max_step}, {"t-end", s.t_end},
                                     {"output-interval", s.output_interval}, {"b", model.b}, {"c", model.c},
                                     {"gamma", model.Gamma}, {"a-c", model.a_c}, {"phi-c", model.phi_c},
-                                    {"phi-sigma", model.phi_sigma}, {"phi-eta", model.phi_eta}, {"beta", model.beta}}) {
+                                    {"phi-sigma", model.phi_sigma}, {"phi-eta", model.phi_eta}, {"beta", model.beta},
+                                    {"brake-width", model.brake_width}}) {
     number(name, value);
   }
   if (!std::isnan(s.rate)) number("rate", s.rate);

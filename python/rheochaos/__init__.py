@@ -28,6 +28,7 @@ Model keyword arguments, accepted by every function that uses the model (default
     law_table                       table law: path of a file of (phi, a) rows
     negative_stress ['odd'] | 'reject'
     relaxation ['braked'] | 'absolute' | 'literal' | 'positive'
+    brake_width [0]                 braked: width of its rounded corners (0: sharp)
 Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations
@@ -57,7 +58,7 @@ class IntegrationError(RuntimeError):
         self.t = result.get("t_end")
 
 _MODEL_KEYS = ("b", "c", "gamma", "law", "a", "a_c", "phi_c", "phi_sigma", "phi_eta", "beta",
-               "law_table", "negative_stress", "relaxation")
+               "law_table", "negative_stress", "relaxation", "brake_width")
 
 
 def model(**kwargs: Any) -> ModelSpec:

@@ -6,14 +6,15 @@
 
 namespace rheochaos::model {
 
-LocalDynamics::LocalDynamics(FlowCurve fc, double Gamma, RelaxationRate relaxation)
-    : fc_(fc), Gamma_(Gamma), relaxation_(relaxation) {
+LocalDynamics::LocalDynamics(FlowCurve fc, double Gamma, RelaxationRate relaxation, double brake_width)
+    : fc_(fc), Gamma_(Gamma), relaxation_(relaxation), brake_width_(brake_width) {
   fc_.validate();
   base::require_positive("Gamma", Gamma_);
+  validate_brake_width(relaxation_, brake_width_);
 }
 
 LocalDynamics LocalDynamics::at(const ModelParameters& p, double phi) {
-  return {p.flow_curve(phi), p.Gamma, p.relaxation_rate};
+  return {p.flow_curve(phi), p.Gamma, p.relaxation_rate, p.brake_width};
 }
 
 LocalSensitivities LocalDynamics::parameter_derivatives(double s, double w) const {
@@ -30,7 +31,9 @@ LocalSensitivities LocalDynamics::parameter_derivatives(double s, double w) cons
   d.mass = {1.0, 0.0, 4.0 * abs_s * abs_s * abs_s, 0.0};
   d.mass_slope = {0.0, 0.0, 12.0 * s * abs_s, 0.0};
   d.rate = {dR * d.gdot.a, 0.0, dR * d.gdot.c, -R / Gamma_};
-  d.wdot = {-d.rate.a * excess, R * sigma, -d.rate.c * excess, -d.rate.Gamma * excess};
+  // ẇ = −F(γ̇, e): a and c act through γ̇, b through e = w − bσ, and F ∝ 1/Γ.
+  const Flux f = relaxation_flux(gdot, excess);
+  d.wdot = {-f.d_gdot * d.gdot.a, f.d_excess * sigma, -f.d_gdot * d.gdot.c, f.value / Gamma_};
   return d;
 }
 
@@ -39,6 +42,7 @@ std::string LocalDynamics::description() const {
   out.precision(17);
   out << "a=" << fc_.a << ", b=" << fc_.b << ", c=" << fc_.c << ", Gamma=" << Gamma_
       << ", relaxation rate: " << to_string(relaxation_);
+  if (brake_width_ > 0) out << ", brake width: " << brake_width_;
   return out.str();
 }
 

@@ -15,6 +15,15 @@ void ModelParameters::validate() const {
   if (!packing_law) throw std::invalid_argument("no a(phi) law given");
   FlowCurve{0.0, b, c, negative_stress}.validate();
   base::require_positive("Gamma", Gamma);
+  validate_brake_width(relaxation_rate, brake_width);
+}
+
+void validate_brake_width(RelaxationRate rate, double width) {
+  base::require_non_negative("brake width", width);
+  if (width > 0 && rate != RelaxationRate::braked) {
+    throw std::invalid_argument("brake width " + base::format_value(width) + " needs relaxation braked, not " +
+                                to_string(rate));
+  }
 }
 
 std::string ModelParameters::description() const {
@@ -23,6 +32,7 @@ std::string ModelParameters::description() const {
   out << "b=" << b << ", c=" << c << ", Gamma=" << Gamma << ", a(phi): " << packing_law->description()
       << ", negative stress: " << to_string(negative_stress)
       << ", relaxation rate: " << to_string(relaxation_rate);
+  if (brake_width > 0) out << ", brake width: " << brake_width;
   return out.str();
 }
 

@@ -19,7 +19,7 @@ RelaxationRate parse_relaxation_rate(std::string_view name) {
   for (auto r : all_relaxation_rates) {
     if (name == to_string(r)) return r;
   }
-  throw std::invalid_argument("relaxation '" + std::string(name) + "' is not literal | absolute | positive");
+  throw std::invalid_argument("relaxation '" + std::string(name) + "' is not literal | absolute | positive | braked");
 }
 
 ModelParameters ModelSpec::build() const {
@@ -29,6 +29,7 @@ ModelParameters ModelSpec::build() const {
   p.Gamma = Gamma;
   p.negative_stress = parse_negative_stress(negative_stress);
   p.relaxation_rate = parse_relaxation_rate(relaxation);
+  p.brake_width = brake_width;
   FlowCurve{0.0, b, c}.validate();
   const std::string kind = law.empty() ? (a ? "constant" : "power") : law;
   if (a && kind != "constant") {

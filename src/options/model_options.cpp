@@ -28,6 +28,9 @@ void add_model_options(OptionTable& t, ModelRequest& r, bool with_gamma) {
          "Relaxation rate of w: literal (gdot/Gamma) | absolute (|gdot|/Gamma) | positive (max(gdot,0)/Gamma) | "
          "braked (literal, but |gdot|/Gamma where gdot < 0 and w > b sigma: backward flow is always braked)",
          relaxations);
+  t.number("brake-width", s.brake_width,
+           "braked: round its corners over this width in gdot and w - b sigma (0: sharp; > 0 makes the tangent "
+           "equations smooth, for Lyapunov exponents)");
 }
 
 model::ModelParameters ModelRequest::build() const {

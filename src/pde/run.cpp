@@ -129,8 +129,7 @@ void Run::validate() const {
 SemiDiscreteSystem make_system(const Run& run) {
   run.validate();
   const auto& p = run.problem;
-  return SemiDiscreteSystem(p.model.flow_curve(p.phi), p.model.Gamma, p.model.relaxation_rate,
-                            run.grid.make_grid(p.bc, p.plate_mass), p.drive);
+  return SemiDiscreteSystem(model::LocalDynamics::at(p.model, p.phi), run.grid.make_grid(p.bc, p.plate_mass), p.drive);
 }
 
 std::vector<double> initial_state(const Run& run, const SemiDiscreteSystem& system) {

@@ -1,1 +1,1 @@
-rheochaos_add_test(test_model unit test_flow_curve.cpp test_packing_law.cpp test_local_dynamics.cpp)
+rheochaos_add_test(test_model unit test_flow_curve.cpp test_packing_law.cpp test_local_dynamics.cpp test_rounded_brake.cpp)

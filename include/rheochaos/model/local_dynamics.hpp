@@ -21,6 +21,19 @@
 // (Newton iterations use it; the linear stability of the jammed state γ̇ = 0 is that of
 // `literal`, which braked shares at the stable jammed states.)
 //
+// Brake width ε (braked only; 0 = the sharp rate above). Braked's flux F = R·(w − bσ) is
+// F = γ̇e − 2 min(γ̇, 0) max(e, 0) with e = w − bσ: the literal γ̇e plus a correction in the
+// quadrant γ̇ < 0, e > 0, with kinks along its two edges. Its Jacobian jumps there (∂ẇ/∂γ̇ by
+// 2e/Γ, ∂ẇ/∂e by 2|γ̇|/Γ), which costs a tangent-linear integration (Lyapunov exponents) many
+// tiny steps at every crossing of every node: the tangent's error sees a jump in its own
+// derivative, the state only a jump in its second. ε > 0 rounds the kinks: min and max are
+// written with |x|, and |x| is replaced inside |x| < ε by the quartic ε(3/8 + 3r²/4 − r⁴/8),
+// r = x/ε, which meets |x| with two continuous derivatives. F is then C², and
+//   - F is unchanged (literal, exactly) wherever γ̇ ≥ ε or e ≤ −ε: every flowing state with
+//     γ̇ ≥ ε and every jammed state with w ≤ bσ − ε keep their values and their linearisation;
+//   - where γ̇ < 0 still F ≥ 0, i.e. ẇ ≤ 0: backward flow is braked, never driven;
+//   - F → braked's as ε → 0: Γ|F − F_sharp| ≤ (3ε/8)(|γ̇| + |e| + ε).
+//
 // Stationary homogeneous states: flow w = bσ (γ̇ = γ̇(σ), the flow curve) and, at every σ, the
 // jammed state γ̇ = 0, w = γ̇₀(σ).
 #include <cmath>
@@ -37,7 +50,7 @@ struct LocalLinearisation {
   double gdot = 0.0;        // γ̇
   double mass = 0.0;        // m = ∂γ̇/∂s = a + 4c|s|³ (∂γ̇/∂w = −1)
   double mass_slope = 0.0;  // dm/ds = 12c s|s|
-  double rate = 0.0;        // R(γ̇)
+  double rate = 0.0;        // R(γ̇) (the sharp rate: a brake width enters ẇ and its derivatives only)
   double rate_slope = 0.0;  // dR/dγ̇
   double wdot = 0.0;        // ẇ
   double wdot_s = 0.0;      // ∂ẇ/∂s at fixed w
@@ -64,13 +77,16 @@ class LocalDynamics {
  public:
   // Throws std::invalid_argument naming the value if the flow curve is invalid (b < 0, c ≤ 0,
   // not finite) or Γ is not finite and > 0.
-  LocalDynamics(FlowCurve fc, double Gamma, RelaxationRate relaxation);
+  // brake_width > 0 (braked only) rounds braked's corners (below). Also throws for a negative or
+  // non-finite width, or a width with another rate.
+  LocalDynamics(FlowCurve fc, double Gamma, RelaxationRate relaxation, double brake_width = 0.0);
   // The local dynamics of p at packing fraction φ (throws if φ is outside p's a(φ) law).
   [[nodiscard]] static LocalDynamics at(const ModelParameters& p, double phi);
 
   [[nodiscard]] const FlowCurve& flow_curve() const { return fc_; }
   [[nodiscard]] double Gamma() const { return Gamma_; }
   [[nodiscard]] RelaxationRate relaxation_rate() const { return relaxation_; }
+  [[nodiscard]] double brake_width() const { return brake_width_; }
 
   [[nodiscard]] double strain_rate(double s, double w) const {
     return fc_.frictionless_strain_rate_s(s) - w;
@@ -86,8 +102,15 @@ class LocalDynamics {
   // ẇ = −R(γ̇(s, w))(w − bσ).
   [[nodiscard]] double microstructure_rate(double s, double w) const {
     const double excess = w - fc_.b * odd_square(s);
-    return -relaxation(strain_rate(s, w), excess) * excess;
+    return -relaxation_flux(strain_rate(s, w), excess).value;
   }
+
+  // F = R(γ̇)(w − bσ), so that ẇ = −F, and its partial derivatives in γ̇ and the excess e = w − bσ
+  // (with a brake width, F is the rounded one; see above).
+  struct Flux {
+    double value = 0.0, d_gdot = 0.0, d_excess = 0.0;
+  };
+  [[nodiscard]] Flux relaxation_flux(double gdot, double excess) const;
 
   [[nodiscard]] LocalLinearisation linearise(double s, double w) const;
   [[nodiscard]] LocalSensitivities parameter_derivatives(double s, double w) const;
@@ -106,6 +129,7 @@ class LocalDynamics {
   FlowCurve fc_;
   double Gamma_;
   RelaxationRate relaxation_;
+  double brake_width_ = 0.0;
 };
 
 // ---- inline: the hot path of every right-hand side ----
@@ -135,6 +159,33 @@ inline double LocalDynamics::relaxation_slope(double gdot, double excess) const 
   return 0.0;
 }
 
+namespace detail {
+// |x| smoothed inside |x| < width by the quartic that joins it with two continuous derivatives.
+struct SmoothAbs {
+  double value, slope;
+};
+inline SmoothAbs smooth_abs(double x, double width) {
+  const double ax = std::fabs(x);
+  if (ax >= width) return {ax, x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0)};
+  const double r = x / width, r2 = r * r;
+  return {width * (3.0 / 8.0 + r2 * (0.75 - r2 / 8.0)), r * (1.5 - 0.5 * r2)};
+}
+}  // namespace detail
+
+inline LocalDynamics::Flux LocalDynamics::relaxation_flux(double gdot, double excess) const {
+  if (brake_width_ > 0 && gdot < brake_width_ && excess > -brake_width_) {
+    // braked is F = γ̇e − 2 min(γ̇, 0) max(e, 0); with min and max through the rounded |x|.
+    // (Outside this corner the sharp formula below gives the same F, to the last bit.)
+    const auto g = detail::smooth_abs(gdot, brake_width_), e = detail::smooth_abs(excess, brake_width_);
+    const double neg_g = 0.5 * (gdot - g.value), pos_e = 0.5 * (excess + e.value);
+    const double dneg_g = 0.5 * (1.0 - g.slope), dpos_e = 0.5 * (1.0 + e.slope);
+    return {(gdot * excess - 2.0 * neg_g * pos_e) / Gamma_, (excess - 2.0 * dneg_g * pos_e) / Gamma_,
+            (gdot - 2.0 * neg_g * dpos_e) / Gamma_};
+  }
+  const double R = relaxation(gdot, excess);
+  return {R * excess, relaxation_slope(gdot, excess) * excess, R};
+}
+
 inline LocalLinearisation LocalDynamics::linearise(double s, double w) const {
   LocalLinearisation l;
   l.sigma = odd_square(s);
@@ -145,10 +196,11 @@ inline LocalLinearisation LocalDynamics::linearise(double s, double w) const {
   l.rate = relaxation(l.gdot, excess);
   l.rate_slope = relaxation_slope(l.gdot, excess);
   const double dsigma_ds = 2.0 * std::fabs(s);
-  l.wdot = -l.rate * excess;
+  const Flux f = relaxation_flux(l.gdot, excess);
+  l.wdot = -f.value;
   // ẇ depends on s through γ̇ (∂γ̇/∂s = m) and through bσ; on w through γ̇ (∂γ̇/∂w = −1) and w.
-  l.wdot_s = -l.rate_slope * l.mass * excess + l.rate * fc_.b * dsigma_ds;
-  l.wdot_w = l.rate_slope * excess - l.rate;
+  l.wdot_s = -f.d_gdot * l.mass + f.d_excess * fc_.b * dsigma_ds;
+  l.wdot_w = f.d_gdot - f.d_excess;
   return l;
 }
 

@@ -31,6 +31,7 @@ struct ModelParameters {
   double Gamma = 1e-3;  // τ = Γ/γ̇: relaxation strain of the microstructure
   NegativeStress negative_stress = NegativeStress::odd_extension;
   RelaxationRate relaxation_rate = RelaxationRate::braked;
+  double brake_width = 0.0;  // braked only: width in γ̇ and w − bσ of its rounded corners (local_dynamics.hpp)
 
   // The flow curve at packing fraction φ (throws if φ is outside the law's range).
   [[nodiscard]] FlowCurve flow_curve(double phi) const;
@@ -38,6 +39,9 @@ struct ModelParameters {
   void validate() const;
   [[nodiscard]] std::string description() const;
 };
+
+// Throws std::invalid_argument unless width is finite and ≥ 0, and 0 unless rate is braked.
+void validate_brake_width(RelaxationRate rate, double width);
 
 [[nodiscard]] const char* to_string(NegativeStress);
 [[nodiscard]] const char* to_string(RelaxationRate);

@@ -26,12 +26,13 @@ struct ModelSpec {
   std::vector<double> table_phi, table_a;  // table: the (φ, a) rows
   std::string negative_stress = "odd";     // odd | reject
   std::string relaxation = "braked";       // literal | absolute | positive | braked
+  double brake_width = 0.0;                // braked: rounded corners of this width (0: sharp)
 
   // Validated parameters; throws std::invalid_argument naming the offending value or field.
   [[nodiscard]] ModelParameters build() const;
 };
 
-// "odd" | "reject"; "literal" | "absolute" | "positive". Throw std::invalid_argument naming the text.
+// "odd" | "reject"; "literal" | "absolute" | "positive" | "braked". Throw std::invalid_argument naming the text.
 [[nodiscard]] NegativeStress parse_negative_stress(std::string_view name);
 [[nodiscard]] RelaxationRate parse_relaxation_rate(std::string_view name);
 

@@ -309,7 +309,7 @@ LyapunovSettings model_settings(const pde::Run& run, const pde::SemiDiscreteSyst
   s.integrator.max_step = run.solver.max_step;
   s.integrator.max_order = run.solver.max_order;
   s.integrator.initial_step = run.solver.initial_step;
-  s.integrator.kernels = run.solver.kernels;
+  // (kernels stay optimised: the tangent's block-diagonal band solver exists only there)
   s.integrator.stop_times = system.drive().breakpoints(run.output.t_start, std::numeric_limits<double>::infinity());
   return s;
 }

@@ -5,17 +5,16 @@
 //   y = [u, v₁, …, v_K, q],   u̇ = f(t, u),   v̇ₖ = J(t, u) vₖ,   q̇ = tr J(t, u).
 //
 // The Newton iterations use the block-diagonal matrix diag(I − γJ, …, I − γJ, 1) (the coupling
-// ∂(J v)/∂u is left out, as in CVODES' staggered sensitivity corrector) with the Jacobian saved
-// at the last setup: GMRES on exactly that matrix, preconditioned by itself — factored once per
-// setup as one band LU of the state's size and applied block by block — converges in one
-// iteration. So K tangent vectors cost K extra triangular
-// solves and J·v products per iteration, not a factorisation of an n(K+1) system.
-#include <memory>
-#include <optional>
+// ∂(J v)/∂u is left out, as in CVODES' staggered sensitivity corrector): CVODE's direct band
+// solver with a block size (ode_problem.hpp) factors one band LU of the state's size per setup,
+// with the Jacobian CVODE saves and reuses, and applies it block by block. So K tangent vectors
+// cost K extra triangular solves per Newton iteration, not a factorisation of an n(K+1) system,
+// and no Krylov iteration.
 #include <vector>
 
 #include "rheochaos/analysis/dynamical_system.hpp"
 #include "rheochaos/ode/band_lu.hpp"
+#include "rheochaos/ode/matrix_view.hpp"
 #include "rheochaos/ode/ode_problem.hpp"
 
 namespace rheochaos::analysis::detail {
@@ -37,13 +36,10 @@ class TangentProblem {
   const DynamicalSystem* system_;
   int n_, k_;
   ode::BandOrdering ordering_;
-  std::optional<ode::BandLu> newton_;
-  std::vector<double> rhs_values_, newton_values_;
+  std::vector<double> rhs_values_, jacobian_values_;
 
   void rhs(double t, ode::ConstVector y, ode::MutableVector ydot);
-  void times_vector(ode::ConstVector v, ode::MutableVector jv) const;
-  bool setup(double t, ode::ConstVector y, bool jacobian_ok, double gamma);
-  void solve(ode::ConstVector r, ode::MutableVector z) const;
+  void jacobian(double t, ode::ConstVector y, ode::MatrixView J);
 };
 
 }  // namespace rheochaos::analysis::detail

@@ -66,7 +66,7 @@ class Cvode::Impl final : public detail::IntegratorCore {
     if (j.jacobian) RHEOCHAOS_SUNDIALS(CVodeSetJacFn)(memory_.get(), jacobian);
   }
   void set_up_linear_solver(const OdeProblem::BandJacobian& j) {
-    make_linear_system(detail::LinearSystemSpec::band(j.lower, j.upper, j.position));
+    make_linear_system(detail::LinearSystemSpec::band(j.lower, j.upper, j.position, j.block_size));
     detail::attach<detail::CvodeApi>(memory_.get(), *linear_);
     if (j.jacobian) RHEOCHAOS_SUNDIALS(CVodeSetJacFn)(memory_.get(), jacobian);
   }

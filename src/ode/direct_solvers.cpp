@@ -176,16 +176,21 @@ int band_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, double) {
   double* xd = N_VGetArrayPointer(x);
   const double* bd = N_VGetArrayPointer(b);
   const BandShape shape = band_shape(A);
-  if (xd != bd) std::copy(bd, bd + shape.n, xd);
+  // A vector longer than the matrix: the block-diagonal Newton matrix diag(A, …, A, I).
+  const sunindextype length = N_VGetLength(x);
+  if (xd != bd) std::copy(bd, bd + length, xd);
   const double* data = SM_DATA_B(A) + (SM_SUBAND_B(A) - SM_UBAND_B(A) - SM_LBAND_B(A));
-  if (c.position.empty()) {
-    band_lu_solve(shape, data, c.pivots.data(), c.inverse_diagonal.data(), xd);
-  } else {
-    const auto& p = c.position;
-    c.work.resize(static_cast<std::size_t>(shape.n));
-    for (std::size_t k = 0; k < p.size(); ++k) c.work[static_cast<std::size_t>(p[k])] = xd[k];
-    band_lu_solve(shape, data, c.pivots.data(), c.inverse_diagonal.data(), c.work.data());
-    for (std::size_t k = 0; k < p.size(); ++k) xd[k] = c.work[static_cast<std::size_t>(p[k])];
+  for (sunindextype start = 0; start + shape.n <= length; start += shape.n) {
+    double* block = xd + start;
+    if (c.position.empty()) {
+      band_lu_solve(shape, data, c.pivots.data(), c.inverse_diagonal.data(), block);
+    } else {
+      const auto& p = c.position;
+      c.work.resize(static_cast<std::size_t>(shape.n));
+      for (std::size_t k = 0; k < p.size(); ++k) c.work[static_cast<std::size_t>(p[k])] = block[k];
+      band_lu_solve(shape, data, c.pivots.data(), c.inverse_diagonal.data(), c.work.data());
+      for (std::size_t k = 0; k < p.size(); ++k) block[k] = c.work[static_cast<std::size_t>(p[k])];
+    }
   }
   c.last_flag = SUNLS_SUCCESS;
   return SUNLS_SUCCESS;

@@ -32,13 +32,17 @@ LinearSystem::LinearSystem(const LinearSystemSpec& spec, N_Vector model, SUNCont
         if (!spec.position.empty()) {
           throw std::invalid_argument("a reordered band Jacobian needs the optimised kernels, not SUNDIALS' band solver");
         }
+        if (spec.block_size > 0) {
+          throw std::invalid_argument("a block-diagonal band Jacobian needs the optimised kernels, not SUNDIALS' band solver");
+        }
         matrix_ = MatrixHandle(
             check_created(SUNBandMatrix(n, spec.upper, spec.lower, context), "SUNBandMatrix"));
         solver_ = LinearSolverHandle(
             check_created(SUNLinSol_Band(model, matrix_.get(), context), "SUNLinSol_Band"));
       } else {
+        const sunindextype block = spec.block_size > 0 ? spec.block_size : n;
         matrix_ = MatrixHandle(
-            check_created(new_band_matrix(n, spec.upper, spec.lower, context), "SUNBandMatrix"));
+            check_created(new_band_matrix(block, spec.upper, spec.lower, context), "SUNBandMatrix"));
         solver_ = LinearSolverHandle(
             check_created(new_band_solver(matrix_.get(), context, spec.position), "SUNLinSolNewEmpty (band LU)"));
       }

@@ -21,18 +21,20 @@ struct LinearSystemSpec {
   KrylovSettings krylov;            // krylov
   Kernels kernels = Kernels::optimised;  // direct solvers: ours or SUNDIALS'
   std::vector<int> position;             // band: storage order (empty: natural)
+  int block_size = 0;                    // band: > 0, block-diagonal copies of this size
 
   static LinearSystemSpec dense() {
     LinearSystemSpec s;
     s.kind = Kind::dense;
     return s;
   }
-  static LinearSystemSpec band(int lower, int upper, std::vector<int> position) {
+  static LinearSystemSpec band(int lower, int upper, std::vector<int> position, int block_size = 0) {
     LinearSystemSpec s;
     s.kind = Kind::band;
     s.lower = lower;
     s.upper = upper;
     s.position = std::move(position);
+    s.block_size = block_size;
     return s;
   }
   static LinearSystemSpec gmres(bool preconditioned, const KrylovSettings& krylov) {

@@ -17,18 +17,29 @@ void validate_common(const Problem& p) {
       [&](const auto& jacobian) {
         using J = std::decay_t<decltype(jacobian)>;
         if constexpr (std::is_same_v<J, typename Problem::BandJacobian>) {
-          if (jacobian.lower < 0 || jacobian.upper < 0 || jacobian.lower >= p.size || jacobian.upper >= p.size) {
-            bad("band Jacobian widths lower = " + std::to_string(jacobian.lower) + ", upper = " +
-                std::to_string(jacobian.upper) + " are outside 0.." + std::to_string(p.size - 1));
-          }
-          if (!jacobian.position.empty()) {
-            if (static_cast<int>(jacobian.position.size()) != p.size) {
-              bad("band ordering has " + std::to_string(jacobian.position.size()) + " positions for a system of size " +
+          int n = p.size;
+          if constexpr (requires { jacobian.block_size; }) {
+            if (jacobian.block_size < 0 || jacobian.block_size > p.size) {
+              bad("band Jacobian block size = " + std::to_string(jacobian.block_size) + " is outside 0.." +
                   std::to_string(p.size));
             }
-            std::vector<char> used(static_cast<std::size_t>(p.size), 0);
+            if (jacobian.block_size > 0) {
+              n = jacobian.block_size;
+              if (!jacobian.jacobian) bad("a block-diagonal band Jacobian needs the jacobian callback (no difference quotients)");
+            }
+          }
+          if (jacobian.lower < 0 || jacobian.upper < 0 || jacobian.lower >= n || jacobian.upper >= n) {
+            bad("band Jacobian widths lower = " + std::to_string(jacobian.lower) + ", upper = " +
+                std::to_string(jacobian.upper) + " are outside 0.." + std::to_string(n - 1));
+          }
+          if (!jacobian.position.empty()) {
+            if (static_cast<int>(jacobian.position.size()) != n) {
+              bad("band ordering has " + std::to_string(jacobian.position.size()) + " positions for a band of size " +
+                  std::to_string(n));
+            }
+            std::vector<char> used(static_cast<std::size_t>(n), 0);
             for (int k : jacobian.position) {
-              if (k < 0 || k >= p.size || used[k]) bad("band ordering is not a permutation of 0.." + std::to_string(p.size - 1));
+              if (k < 0 || k >= n || used[k]) bad("band ordering is not a permutation of 0.." + std::to_string(n - 1));
               used[k] = 1;
             }
             if (!jacobian.jacobian) bad("a reordered band Jacobian needs the jacobian callback (no difference quotients)");

@@ -41,7 +41,12 @@ TEST(RunClassification, NearTheWindowsEdgeTheAutomaticSamplingStillFillsTheSerie
 }
 
 TEST(RunClassification, InsideTheWindowALimitCycleIsPeriodic) {
-  const auto r = analysis::classify_run(paper_run(0.15, 21), {});
+  // A transient of 300: after the default 200 a decaying sideband of the approach to the cycle
+  // (ω = 1.71 next to the fundamental 1.61, 1.4·10⁻⁸ of its power) can still pass as a peak;
+  // it is gone by 300 (and at 400), whatever the Newton solver.
+  analysis::RunClassificationSettings settings;
+  settings.lyapunov.transient = 300;
+  const auto r = analysis::classify_run(paper_run(0.15, 21), settings);
   const auto& c = r.classification;
   ASSERT_EQ(c.kind, DynamicsClass::periodic) << analysis::to_string(c.kind);
   ASSERT_TRUE(c.period.has_value());

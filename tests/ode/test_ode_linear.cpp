@@ -264,4 +264,49 @@ TEST(BandOrdering, CvodeWithAReorderedBandJacobian) {
   EXPECT_THROW(ode::Cvode(p, s, 0.0, u0), std::invalid_argument);
 }
 
+// Two copies of the heat equation and a clock, y = [u, v, q] with u̇ = Au, v̇ = Av, q̇ = 1: a band
+// Jacobian with block size n (the tangent equations' shape) gives CVODE the Newton matrix
+// diag(I − γA, I − γA, 1). Both copies reach the exact solution, as cheaply as one copy alone —
+// with the identity in the v block, as a one-block solver would leave it, the stiff copy would
+// need orders of magnitude more steps.
+TEST(StiffLinear, BlockDiagonalBandNewtonMatrixServesEveryCopy) {
+  const Heat heat;
+  const int n = heat.n;
+  ode::OdeProblem p;
+  p.size = 2 * n + 1;
+  p.rhs = [heat, n](double, ode::ConstVector y, ode::MutableVector f) {
+    heat.apply(y.data(), f.data());
+    heat.apply(y.data() + n, f.data() + n);
+    f[2 * n] = 1.0;
+  };
+  ode::OdeProblem::BandJacobian band(
+      1, 1, [heat](double, ode::ConstVector, ode::ConstVector, ode::MatrixView J) { heat.fill(J, 0.0, 1.0); });
+  band.block_size = n;
+  p.jacobian = band;
+  std::vector<double> y0 = heat.exact(0.0), start(2 * n + 1, 0.0);
+  std::copy(y0.begin(), y0.end(), start.begin());
+  std::copy(y0.begin(), y0.end(), start.begin() + n);
+  start[2 * n] = 0.25;
+  ode::Cvode both(p, settings_for(1e-6), 0.0, start);
+  both.advance(t_end);
+  const std::vector<double> y = both.state(), exact = heat.exact(t_end);
+  const std::vector<double> u(y.begin(), y.begin() + n), v(y.begin() + n, y.begin() + 2 * n);
+  EXPECT_LT(max_abs_diff(u, exact), 20e-6);
+  EXPECT_LT(max_abs_diff(v, exact), 20e-6);
+  EXPECT_NEAR(y[2 * n], 0.25 + t_end, 1e-12);
+  ode::Cvode one(heat_ode(heat, Path::band), settings_for(1e-6), 0.0, heat.exact(0.0));
+  one.advance(t_end);
+  EXPECT_LE(both.statistics().steps, one.statistics().steps + 5)
+      << both.statistics().steps << " vs " << one.statistics().steps;
+
+  // Bad shapes are refused naming the value.
+  band.block_size = 2 * n + 2;
+  p.jacobian = band;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  band.block_size = n;
+  band.jacobian = {};
+  p.jacobian = band;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
 }  // namespace

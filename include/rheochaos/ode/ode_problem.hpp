@@ -4,7 +4,11 @@
 // The Jacobian alternative chooses the linear solver of the Newton iteration:
 //   DenseJacobian       dense LU of I − γJ; `jacobian` fills J = ∂f/∂y (empty: difference
 //                       quotients).
-//   BandJacobian        banded LU; J has `lower` sub- and `upper` super-diagonals.
+//   BandJacobian        banded LU; J has `lower` sub- and `upper` super-diagonals. With a
+//                       block size m < size, J is the Jacobian of the first m unknowns only and
+//                       the Newton matrix is block diagonal: diag(I − γJ, …, I − γJ, I), as many
+//                       copies as fit, the identity on the rest (e.g. a state and its tangent
+//                       vectors: one band LU of the state's size serves them all).
 //   MatrixFreeJacobian  GMRES on I − γJ with products J·v (`times_vector`; empty: difference
 //                       quotients of f) and an optional preconditioner P ≈ I − γJ.
 // Callbacks receive views of the integrator's storage; the matrix arrives zeroed. They may throw
@@ -53,6 +57,7 @@ struct OdeProblem {
     // numbering (MatrixView maps it). Needs `jacobian` (no difference quotients) and the
     // optimised kernels.
     std::vector<int> position;
+    int block_size = 0;  // 0: the whole system
   };
   struct MatrixFreeJacobian {
     JacobianTimesVector times_vector;

@@ -31,9 +31,13 @@ LocalSensitivities LocalDynamics::parameter_derivatives(double s, double w) cons
   d.mass = {1.0, 0.0, 4.0 * abs_s * abs_s * abs_s, 0.0};
   d.mass_slope = {0.0, 0.0, 12.0 * s * abs_s, 0.0};
   d.rate = {dR * d.gdot.a, 0.0, dR * d.gdot.c, -R / Gamma_};
-  // ẇ = −F(γ̇, e): a and c act through γ̇, b through e = w − bσ, and F ∝ 1/Γ.
-  const Flux f = relaxation_flux(gdot, excess);
-  d.wdot = {-f.d_gdot * d.gdot.a, f.d_excess * sigma, -f.d_gdot * d.gdot.c, f.value / Gamma_};
+  if (in_rounded_corner(gdot, excess)) {
+    // ẇ = −F(γ̇, e): a and c act through γ̇, b through e = w − bσ, and F ∝ 1/Γ.
+    const Flux f = relaxation_flux(gdot, excess);
+    d.wdot = {-f.d_gdot * d.gdot.a, f.d_excess * sigma, -f.d_gdot * d.gdot.c, f.value / Gamma_};
+  } else {
+    d.wdot = {-d.rate.a * excess, R * sigma, -d.rate.c * excess, -d.rate.Gamma * excess};
+  }
   return d;
 }
 

@@ -102,7 +102,9 @@ class LocalDynamics {
   // ẇ = −R(γ̇(s, w))(w − bσ).
   [[nodiscard]] double microstructure_rate(double s, double w) const {
     const double excess = w - fc_.b * odd_square(s);
-    return -relaxation_flux(strain_rate(s, w), excess).value;
+    const double gdot = strain_rate(s, w);
+    if (in_rounded_corner(gdot, excess)) return -relaxation_flux(gdot, excess).value;
+    return -relaxation(gdot, excess) * excess;
   }
 
   // F = R(γ̇)(w − bσ), so that ẇ = −F, and its partial derivatives in γ̇ and the excess e = w − bσ
@@ -111,6 +113,10 @@ class LocalDynamics {
     double value = 0.0, d_gdot = 0.0, d_excess = 0.0;
   };
   [[nodiscard]] Flux relaxation_flux(double gdot, double excess) const;
+  // Where a brake width changes braked's F: γ̇ < ε and e > −ε (never without a width).
+  [[nodiscard]] bool in_rounded_corner(double gdot, double excess) const {
+    return brake_width_ > 0 && gdot < brake_width_ && excess > -brake_width_;
+  }
 
   [[nodiscard]] LocalLinearisation linearise(double s, double w) const;
   [[nodiscard]] LocalSensitivities parameter_derivatives(double s, double w) const;
@@ -173,9 +179,8 @@ inline SmoothAbs smooth_abs(double x, double width) {
 }  // namespace detail
 
 inline LocalDynamics::Flux LocalDynamics::relaxation_flux(double gdot, double excess) const {
-  if (brake_width_ > 0 && gdot < brake_width_ && excess > -brake_width_) {
+  if (in_rounded_corner(gdot, excess)) {
     // braked is F = γ̇e − 2 min(γ̇, 0) max(e, 0); with min and max through the rounded |x|.
-    // (Outside this corner the sharp formula below gives the same F, to the last bit.)
     const auto g = detail::smooth_abs(gdot, brake_width_), e = detail::smooth_abs(excess, brake_width_);
     const double neg_g = 0.5 * (gdot - g.value), pos_e = 0.5 * (excess + e.value);
     const double dneg_g = 0.5 * (1.0 - g.slope), dpos_e = 0.5 * (1.0 + e.slope);
@@ -196,11 +201,17 @@ inline LocalLinearisation LocalDynamics::linearise(double s, double w) const {
   l.rate = relaxation(l.gdot, excess);
   l.rate_slope = relaxation_slope(l.gdot, excess);
   const double dsigma_ds = 2.0 * std::fabs(s);
-  const Flux f = relaxation_flux(l.gdot, excess);
-  l.wdot = -f.value;
   // ẇ depends on s through γ̇ (∂γ̇/∂s = m) and through bσ; on w through γ̇ (∂γ̇/∂w = −1) and w.
-  l.wdot_s = -f.d_gdot * l.mass + f.d_excess * fc_.b * dsigma_ds;
-  l.wdot_w = f.d_gdot - f.d_excess;
+  if (in_rounded_corner(l.gdot, excess)) {
+    const Flux f = relaxation_flux(l.gdot, excess);
+    l.wdot = -f.value;
+    l.wdot_s = -f.d_gdot * l.mass + f.d_excess * fc_.b * dsigma_ds;
+    l.wdot_w = f.d_gdot - f.d_excess;
+  } else {  // the same values in the sharp rate's own arithmetic (results stay bit for bit)
+    l.wdot = -l.rate * excess;
+    l.wdot_s = -l.rate_slope * l.mass * excess + l.rate * fc_.b * dsigma_ds;
+    l.wdot_w = l.rate_slope * excess - l.rate;
+  }
   return l;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "rheochaos/base/validation.hpp"
@@ -13,14 +14,19 @@ namespace {
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 // The model at ln Γ, counted, with the last evaluation cached (GSL asks for f and J at one x).
+// Below the lower end `floor` of ln Γ the model is that at the floor: GSL's unconstrained
+// steps (the active set cuts them back only afterwards) then see a flat χ² there instead of
+// integrating ever stiffer models on the way to Γ = 0.
 struct Model {
   const StepExperiment& experiment;
   const std::vector<double>& times;
+  double floor = -std::numeric_limits<double>::infinity();
   std::size_t runs = 0;
   double cached_x = nan;
   std::vector<double> cached;
 
   const std::vector<double>& at(double x) {
+    x = std::max(x, floor);
     if (x != cached_x) {
       cached = step_response(experiment, std::exp(x), times);
       cached_x = x;
@@ -60,7 +66,8 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   StepExperiment tight = experiment;
   tight.run.solver.rtol = settings.rtol;
   tight.run.solver.atol = settings.atol;
-  Model model{tight, data.t, 0, nan, {}};
+  const double lo = std::log(settings.gamma_min), hi = std::log(settings.gamma_max);
+  Model model{tight, data.t, lo, 0, nan, {}};
   const std::size_t n = data.t.size();
   const auto error = [&](std::size_t i) { return data.gdot_err.empty() ? 1.0 : data.gdot_err[i]; };
   const auto chi2_at = [&](double x) {
@@ -71,7 +78,6 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   };
 
   // Start: the best point of a logarithmic scan.
-  const double lo = std::log(settings.gamma_min), hi = std::log(settings.gamma_max);
   double start = lo, best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < settings.scan_points; ++k) {
     const double x = lo + (hi - lo) * k / (settings.scan_points - 1);
@@ -82,15 +88,24 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   LeastSquaresProblem problem;
   problem.parameter_names = {"ln Gamma"};
   problem.residuals = n;
+  // Γ ≥ gamma_min: data that favour ever faster relaxation (no visible transient) would
+  // otherwise send ln Γ to −∞, where the integrations stiffen without end and Γ underflows.
+  problem.lower_bounds = {lo};
   problem.residual = [&](std::span<const double> x, std::span<double> f) {
     const auto& m = model.at(x[0]);
     for (std::size_t i = 0; i < n; ++i) f[i] = (data.gdot[i] - m[i]) / error(i);
   };
   problem.jacobian = [&](std::span<const double> x, JacobianView jacobian) {
+    // Central differences; one-sided (forward) where x − h is below the floor; 0 below it.
     const double h = settings.difference_step;
-    const std::vector<double> up = model.at(x[0] + h);
-    const std::vector<double>& down = model.at(x[0] - h);
-    for (std::size_t i = 0; i < n; ++i) jacobian(i, 0) = -(up[i] - down[i]) / (2.0 * h) / error(i);
+    if (x[0] < lo) {
+      for (std::size_t i = 0; i < n; ++i) jacobian(i, 0) = 0.0;
+      return;
+    }
+    const double left = std::max(x[0] - h, lo), right = x[0] + h;
+    const std::vector<double> up = model.at(right);
+    const std::vector<double>& down = model.at(left);
+    for (std::size_t i = 0; i < n; ++i) jacobian(i, 0) = -(up[i] - down[i]) / (right - left) / error(i);
   };
   const LeastSquaresResult solution = solve_least_squares(problem, {start}, settings.solver);
 
@@ -104,28 +119,43 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   fit.why = solution.why;
   const double scale = fit.errors_given ? 1.0 : fit.chi2_dof;
   const double x_hat = solution.x[0], x_err = std::sqrt(solution.covariance[0] * scale);
-  fit.gamma = Estimate{std::exp(x_hat), std::exp(x_hat) * x_err, false};
+  // At the bound: held there by the active set, or stopped by GSL a hair above it.
+  const bool at_bound = (!solution.at_bound.empty() && solution.at_bound[0]) || x_hat - lo < 1e-6;
+  if (at_bound && !fit.converged && chi2_at(lo + settings.difference_step) > chi2_at(lo)) {
+    // GSL cannot go below the floor (χ² is flat there) and reports no progress with a
+    // gradient that does not vanish; χ² rising inward makes the bound the constrained minimum.
+    fit.converged = true;
+    fit.why = "at the lower bound gamma_min (chi2 rises towards larger Gamma)";
+  }
+  fit.gamma = Estimate{std::exp(x_hat), std::exp(x_hat) * x_err, at_bound};
   fit.model_gdot = model.at(x_hat);
   for (std::size_t i = 0; i < n; ++i) fit.residuals.push_back((data.gdot[i] - fit.model_gdot[i]) / (error(i) * std::sqrt(fit.errors_given ? 1.0 : scale)));
   if (!solution.undetermined.empty()) fit.warnings.push_back("the data do not determine Gamma (the response does not depend on it here)");
-  if (x_hat <= lo || x_hat >= hi) {
+  if (at_bound) {
+    fit.warnings.push_back("Gamma ran to the lower end of its range, gamma_min = " + base::format_value(settings.gamma_min) +
+                           ": the data give only an upper limit (the profile's upper end)");
+  } else if (x_hat <= lo || x_hat >= hi) {
     fit.warnings.push_back("Gamma = " + base::format_value(fit.gamma.value) + " lies at or beyond the scanned range [" +
                            base::format_value(settings.gamma_min) + ", " + base::format_value(settings.gamma_max) + "]");
   }
-  if (settings.profile && fit.converged && std::isfinite(x_err) && x_err > 0.0) {
-    // Where χ² rises by Δ: step out from the minimum by multiples of the error until it does,
-    // then Brent on the bracket (each evaluation is one integration).
+  if (settings.profile && fit.converged) {
+    // Where χ² rises by Δ: step out from the minimum by multiples of the error (at most one
+    // unit of ln Γ: at the bound the error can be huge or undefined) until it does, then Brent
+    // on the bracket (each evaluation is one integration). Never below gamma_min.
+    const double step = std::isfinite(x_err) && x_err > 0.0 ? std::min(x_err, 1.0) : 1.0;
     const double target = fit.chi2 + scale;
     const auto rise = [&](double x) { return chi2_at(x) - target; };
     for (const int side : {-1, 1}) {
-      double inner = x_hat, outer = x_hat + side * x_err;
-      for (int k = 0; k < 8 && rise(outer) < 0.0; ++k) {
+      if (side < 0 && at_bound) continue;  // no lower end: the bound is the best point
+      const auto out = [&](int k) { return std::max(lo, x_hat + side * step * std::pow(2.0, k)); };
+      double inner = x_hat, outer = out(0);
+      for (int k = 1; k < 9 && rise(outer) < 0.0 && outer > lo; ++k) {
         inner = outer;
-        outer = x_hat + side * x_err * std::pow(2.0, k + 1);
+        outer = out(k);
       }
       if (rise(outer) < 0.0) continue;
       const double root = numerics::find_root(rise, std::min(inner, outer), std::max(inner, outer),
-                                              numerics::Tolerance{1e-4 * x_err, 0.0, 60});
+                                              numerics::Tolerance{1e-4 * step, 0.0, 60});
       (side < 0 ? fit.profile_lo : fit.profile_hi) = std::exp(root);
     }
   }

@@ -1,10 +1,14 @@
 #include "rheochaos/recording/fit_files.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "rheochaos/io/csv_writer.hpp"
 #include "rheochaos/io/flow_curve_reader.hpp"
+#include "rheochaos/io/series_file.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
 
 namespace rheochaos::recording {
@@ -36,6 +40,24 @@ fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const
   return d;
 }
 
+namespace {
+// Whether the header row (the first line that is not a '#' comment) names `column`.
+bool header_has(const std::filesystem::path& path, const std::string& column) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string name;
+    while (std::getline(fields, name, ',')) {
+      if (name == column) return true;
+    }
+    return false;
+  }
+  return false;
+}
+}  // namespace
+
 fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step) {
   std::vector<io::TimeSeriesRow> rows;
   try {
@@ -43,12 +65,22 @@ fit::StepResponseData read_step_response(const std::filesystem::path& path, doub
   } catch (const std::runtime_error& e) {
     throw std::invalid_argument(e.what());
   }
+  std::vector<double> errors;
+  if (header_has(path, "mean_gdot_err")) {
+    const io::SeriesColumn column = io::read_series_column(path, "mean_gdot_err");
+    if (column.values.size() < rows.size()) {
+      throw std::invalid_argument(path.string() + ": mean_gdot_err has " + std::to_string(column.values.size()) +
+                                  " values for " + std::to_string(rows.size()) + " rows");
+    }
+    errors = column.values;
+  }
   fit::StepResponseData data;
   data.source = path.string();
-  for (const auto& r : rows) {
-    if (r.t > t_step) {
-      data.t.push_back(r.t - t_step);
-      data.gdot.push_back(r.mean_gdot);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].t > t_step) {
+      data.t.push_back(rows[i].t - t_step);
+      data.gdot.push_back(rows[i].mean_gdot);
+      if (!errors.empty()) data.gdot_err.push_back(errors[i]);
     }
   }
   return data;

@@ -90,6 +90,24 @@ TEST(GammaFit, ProfileIntervalAndCovarianceErrorAgree) {
   EXPECT_NEAR(fit.chi2_dof, 1.0, 3 * std::sqrt(2.0 / 39));
 }
 
+TEST(GammaFit, StopsAtGammaMinWhenTheDataShowNoTransient) {
+  // Data of an (almost) instantaneous relaxation, Γ = 1e-5 ≪ gamma_min: unbounded, ln Γ ran
+  // to −∞ (integrations stiffening without end, then Γ = 0 refused). Bounded, the fit stops
+  // at gamma_min, flags it and gives only the profile's upper end.
+  GammaFitSettings settings;
+  settings.gamma_min = 1e-3;
+  const auto fit = fit_gamma_step(synthetic(1e-5, 0, 0.002), experiment(), settings);
+  ASSERT_TRUE(fit.converged) << fit.why;
+  EXPECT_TRUE(fit.gamma.at_bound);
+  EXPECT_NEAR(fit.gamma.value, 1e-3, 1e-9);
+  EXPECT_TRUE(std::isnan(fit.profile_lo));
+  ASSERT_TRUE(std::isfinite(fit.profile_hi));
+  EXPECT_GT(fit.profile_hi, 1e-3);
+  EXPECT_TRUE(std::any_of(fit.warnings.begin(), fit.warnings.end(),
+                          [](const std::string& w) { return w.find("upper limit") != std::string::npos; }));
+  EXPECT_LT(fit.integrations, 80u);
+}
+
 TEST(GammaFit, RefusesBadData) {
   auto one = synthetic(0.02, 0, 0.002);
   one.t.resize(1), one.gdot.resize(1), one.gdot_err.resize(1);

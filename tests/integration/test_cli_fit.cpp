@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <iterator>
 #include <random>
+#include <span>
 #include <string>
 
 #include "rheochaos/fit/step_response.hpp"
@@ -224,6 +225,23 @@ TEST(CliFit, GammaFromAStressStepTimeSeries) {
   EXPECT_NEAR(j.at("gamma").get<double>(), 0.03, 4 * j.at("gamma_err").get<double>());
   EXPECT_LT(j.at("gamma_err").get<double>(), 0.003);
   EXPECT_EQ(j.at("t").size(), 30u);
+  EXPECT_EQ(j.at("errors_given"), false);
+  // The same rows with a mean_gdot_err column (a mean over repeated runs): weighted by it.
+  {
+    rheochaos::io::TimeSeriesWriter series(dir / "mean.csv", {}, {"mean_gdot_err"});
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      rheochaos::io::TimeSeriesRow row;
+      row.t = 1.0 + t[i];
+      row.mean_gdot = gdot[i] * (1.0 + 1e-3 * std::sin(37.0 * static_cast<double>(i)));
+      const double error = 1e-3 * gdot[i];
+      series.write(row, std::span<const double>(&error, 1));
+    }
+  }
+  const auto w = run_json("fit gamma " + (dir / "mean.csv").string() +
+                          " --phi 0.78 --sigma-before 0.3 --sigma 0.4 --t-step 1 --length 1 --points 17");
+  EXPECT_EQ(w.at("errors_given"), true);
+  EXPECT_NEAR(w.at("gamma").get<double>(), 0.03, 4 * w.at("gamma_err").get<double>());
+  EXPECT_LT(w.at("chi2_dof").get<double>(), 2.0);  // scatter ~0.07 %, errors 0.1 %
   const auto bad = rheochaos_run("fit gamma " + (dir / "time_series.csv").string() + " --phi 0.81 --sigma-before 0.3 --sigma 0.4");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("no flowing state"), std::string::npos) << bad.err;

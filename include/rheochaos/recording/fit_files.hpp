@@ -27,8 +27,10 @@ struct FlowCurveReading {
                                                       std::size_t* dropped = nullptr);
 
 // The mean strain rate after a stress step at t_step from a time series (model or DEM
-// time_series.csv): the rows after t_step, with t measured from the step. Throws
-// std::invalid_argument naming the file if it cannot be read.
+// time_series.csv): the rows after t_step, with t measured from the step, and their errors
+// if the file has a column mean_gdot_err (e.g. the standard error of a mean over repeated
+// runs; otherwise unit weights). Throws std::invalid_argument naming the file if it cannot be
+// read.
 [[nodiscard]] fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step);
 
 // residuals.csv: set, phi, sigma, gdot, gdot_fit, residual, jammed — one row per point of every

@@ -6,9 +6,10 @@
 #                       stress steps up (0.007 -> 0.0095) and down (0.0095 -> 0.007) at
 #                       phi = 0.805 in the Lees-Edwards cell with rate feedback (time 0.5),
 #                       one fresh packing per seed, step at t = 300, to t = 500
-#   scripts/dem_gamma_loop.sh long OUT N PHI SIGMA T_END [BIN]
-#                       one long stress-controlled run (feedback time 2, as data/dem_fit's
-#                       series_* runs) sampled every time unit, for spectra
+#   scripts/dem_gamma_loop.sh long OUT N PHI SIGMA T_END [FEEDBACK] [BIN]
+#                       one long stress-controlled run, seed 1, for spectra: feedback time 2
+#                       (as data/dem_fit's series_* runs) sampled every time unit, or FEEDBACK
+#                       (the steps' 0.5) sampled every 0.5
 #   scripts/dem_gamma_loop.sh analyse DATA OUT [BIN]
 #                       from the runs in OUT: the seed-averaged responses and the long runs'
 #                       rate into DATA (data/dem_fit/gamma), then the Gamma fits, the model's
@@ -45,13 +46,15 @@ steps)
   done
   ;;
 long)
-  out=${2:?output directory}; n=${3:?particles}; phi=${4:?phi}; sigma=${5:?sigma}; t_end=${6:?t_end}
-  BIN=${7:-build/bin/rheochaos}
+  out=${2:?output directory}; n=${3:?particles}; phi=${4:?phi}; sigma=${5:?sigma}; t_end=${6:?t_end}; shift 6
+  feedback=2 sample=20 BIN=build/bin/rheochaos
+  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else feedback=$s sample=10; fi; done
   mkdir -p "$out"
-  echo "$(date -u +%H:%M:%S) start long N $n phi $phi sigma $sigma"
-  dem "$out/long_phi${phi}_N${n}_sigma$sigma" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 --sigma "$sigma" \
-    --feedback-time 2 --initial-rate 0.001 --t-end "$t_end" --sample-every 20
-  echo "$(date -u +%H:%M:%S) done  long N $n phi $phi sigma $sigma"
+  name=long_phi${phi}_N${n}_sigma$sigma; [[ $feedback == 2 ]] || name=${name}_feedback$feedback
+  echo "$(date -u +%H:%M:%S) start $name"
+  dem "$out/$name" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 --sigma "$sigma" \
+    --feedback-time "$feedback" --initial-rate 0.001 --t-end "$t_end" --sample-every $sample
+  echo "$(date -u +%H:%M:%S) done  $name"
   ;;
 analyse)
   data=${2:?data directory}; out=${3:?run directory}; BIN=${4:-build/bin/rheochaos}
@@ -61,6 +64,11 @@ all)
   data=${2:?data directory}; out=${3:?run directory}; BIN=${4:-build/bin/rheochaos}
   "$0" steps "$out" 1000 $(seq 1 24) "$BIN"
   "$0" steps "$out" 4000 $(seq 1 6) "$BIN"
+  "$0" long "$out" 4000 0.805 0.00008 20000 "$BIN"      # inside the predicted time-dependent window
+  "$0" long "$out" 1000 0.8005 0.0001 20000 "$BIN"
+  "$0" long "$out" 4000 0.805 0.005 20000 "$BIN"        # plastic branch
+  "$0" long "$out" 1000 0.805 0.0095 20000 0.5 "$BIN"   # the steps' stresses and feedback
+  "$0" long "$out" 1000 0.805 0.007 20000 0.5 "$BIN"
   "$0" analyse "$data" "$out" "$BIN"
   ;;
 *) echo "unknown stage '$stage'" >&2; exit 2 ;;

@@ -92,6 +92,7 @@ nlohmann::json to_json(const fit::FlowCurveFit& fit, const fit::PowerLawFit* law
 nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& data) {
   nlohmann::json j;
   add(j, "gamma", fit.gamma);
+  j["gamma_at_bound"] = fit.gamma.at_bound;
   j["gamma_profile_lo"] = number_or_null(fit.profile_lo);
   j["gamma_profile_hi"] = number_or_null(fit.profile_hi);
   j["chi2"] = number_or_null(fit.chi2);

@@ -240,6 +240,7 @@ TEST(CliFit, GammaFromAStressStepTimeSeries) {
   const auto w = run_json("fit gamma " + (dir / "mean.csv").string() +
                           " --phi 0.78 --sigma-before 0.3 --sigma 0.4 --t-step 1 --length 1 --points 17");
   EXPECT_EQ(w.at("errors_given"), true);
+  EXPECT_EQ(w.at("gamma_at_bound"), false);
   EXPECT_NEAR(w.at("gamma").get<double>(), 0.03, 4 * w.at("gamma_err").get<double>());
   EXPECT_LT(w.at("chi2_dof").get<double>(), 2.0);  // scatter ~0.07 %, errors 0.1 %
   const auto bad = rheochaos_run("fit gamma " + (dir / "time_series.csv").string() + " --phi 0.81 --sigma-before 0.3 --sigma 0.4");

@@ -77,9 +77,12 @@ def binned_seed(path):
     return centres, np.array(out), pre
 
 
-def write_mean(path, t, matrix, extra_comment=""):
+def write_mean(path, t, matrix, extra_comment="", err=None):
+    """The seed mean and its standard error (or the given errors: a bootstrap resample keeps
+    the full sample's weights, since a resample of few seeds can repeat one seed throughout)."""
     mean = matrix.mean(axis=0)
-    err = matrix.std(axis=0, ddof=1) / math.sqrt(matrix.shape[0])
+    if err is None:
+        err = matrix.std(axis=0, ddof=1) / math.sqrt(matrix.shape[0])
     with open(path, "w") as f:
         f.write(f"# seed-averaged DEM stress step (dem_gamma_analyse.py): {matrix.shape[0]} seeds{extra_comment}\n")
         f.write(",".join(STANDARD + ["mean_gdot_err"]) + "\n")
@@ -134,6 +137,50 @@ def modes(bin_, phi, a, b, c, sigma, gamma, n_particles, tau):
         s = stability(bin_, phi, a, b, c, sigma, gamma, k=k, tau=tau)
         out[name] = {"k": k, "omega": s["omega"], "onset_frequency": s.get("onset_frequency")}
     return out
+
+
+def features(t, y, sign):
+    """First extremum in the step's direction (t <= 6), then the opposite one (5 < t <= 40),
+    the late level (t > 100) and the time after that second extremum at which the deviation
+    from the late level has fallen to 1/e of its value there."""
+    late = y[t > 100].mean()
+    first = np.nonzero(t <= 6)[0]
+    i1 = first[np.argmax(sign * y[first])]
+    second = np.nonzero((t > 5) & (t <= 40))[0]
+    i2 = second[np.argmin(sign * y[second])]
+    dev = y[i2] - late
+    after = np.nonzero((t > t[i2]) & (np.abs(y - late) < abs(dev) / math.e))[0]
+    recovery = float(t[after[0]] - t[i2]) if len(after) else float("nan")
+    return [float(t[i1]), float(y[i1]), float(t[i2]), float(y[i2]), float(late), recovery]
+
+
+def ringing(t, matrix, sign, rng, resamples=200):
+    """features() of the seed mean, with bootstrap standard errors over the seeds."""
+    names = ["t_first", "rate_first", "t_second", "rate_second", "rate_late", "recovery_time"]
+    value = features(t, matrix.mean(axis=0), sign)
+    boot = np.array([features(t, matrix[rng.integers(0, len(matrix), len(matrix))].mean(axis=0), sign)
+                     for _ in range(resamples)])
+    return {k: {"value": v, "err": float(np.nanstd(boot[:, i], ddof=1))} for i, (k, v) in enumerate(zip(names, value))}
+
+
+def model_spectrum(a, b, c, sigma, gamma, tau, omega):
+    """|H(w)|^2 of the linearised feedback cell with white noise in the measured stress
+    (tau d gdot/dt = sigma0 - sigma - xi; sigma from gdot + w = gdot0(sigma);
+    dw/dt = -(g/Gamma)(w - b sigma)): H = -1/(i w tau + 1/m + (r b/m^2)/(i w + r g'/m)),
+    r = g/Gamma, m = d gdot0/d sigma, g' = m - b. Up to the noise strength."""
+    g = flow_curve(a, b, c, sigma)
+    m = a / (2 * math.sqrt(sigma)) + 2 * c * sigma
+    r = g / gamma
+    iw = 1j * omega
+    h = -1 / (iw * tau + 1 / m + (r * b / m ** 2) / (iw + r * (m - b) / m))
+    return np.abs(h) ** 2
+
+
+def half_power(omega, power, reference):
+    """The lowest frequency above `reference` where the power falls to half its mean below it."""
+    low = power[(omega > 0) & (omega <= reference)].mean()
+    above = np.nonzero((omega > reference) & (power < 0.5 * low))[0]
+    return float(omega[above[0]]) if len(above) else None
 
 
 def flowing_window(t, g, t_min=1000.0):
@@ -196,11 +243,12 @@ def main():
             before, after = float(pre.mean()), float(matrix[:, late].mean())
             m0, m1 = matched_sigma(a, b, c, before), matched_sigma(a, b, c, after)
             matched = fit_gamma(o.rheochaos, mean_csv, a, b, c, m0, m1)
+            full_err = matrix.std(axis=0, ddof=1) / math.sqrt(matrix.shape[0])
             boot = []
             with tempfile.TemporaryDirectory() as tmp:
                 for _ in range(o.bootstrap):
                     pick = rng.integers(0, len(names), len(names))
-                    write_mean(Path(tmp) / "b.csv", t, matrix[pick])
+                    write_mean(Path(tmp) / "b.csv", t, matrix[pick], err=full_err)
                     b0 = matched_sigma(a, b, c, float(pre[pick].mean()))
                     b1 = matched_sigma(a, b, c, float(matrix[pick][:, late].mean()))
                     boot.append(fit_gamma(o.rheochaos, Path(tmp) / "b.csv", a, b, c, b0, b1)["gamma"])
@@ -233,13 +281,18 @@ def main():
                   f"{m0:.5g} -> {m1:.5g}: Gamma = {matched['gamma']:.4g} (profile {matched['gamma_profile_lo']}, "
                   f"{matched['gamma_profile_hi']}), chi2/dof {matched['chi2_dof']:.3g}; bootstrap median "
                   f"{np.median(boot):.4g} [{np.percentile(boot, 16):.4g}, {np.percentile(boot, 84):.4g}]", flush=True)
+            case["ringing"] = ringing(t, matrix, 1 if direction == "up" else -1, rng)
+            case["model_modes"] = {label: stability(o.rheochaos, PHI, a, b, c, m1, gv, k=1 / math.sqrt(TAU_STEP), tau=TAU_STEP)["omega"]
+                                   for label, gv in (("gamma", matched["gamma"]),)}
+            print(f"  ringing {case['ringing']}; model modes {case['model_modes']}", flush=True)
             cases.append(case)
     result["steps"] = cases
     result["model"]["gdot_lo"] = flow_curve(a, b, c, SIGMA_LO)
     result["model"]["gdot_hi"] = flow_curve(a, b, c, SIGMA_HI)
 
-    # 2. Gamma: the bootstrap-weighted mean of ln Gamma over the cases that are not at the floor.
-    use = [k for k in cases if not k["gamma_at_bound"] and k["bootstrap"]["at_floor"] == 0]
+    # 2. Gamma: the bootstrap-weighted mean of ln Gamma over the cases whose fit is not at the
+    # floor (nor more than 5 % of their resamples).
+    use = [k for k in cases if not k["gamma_at_bound"] and k["bootstrap"]["at_floor"] <= 0.05 * k["bootstrap"]["resamples"]]
     if use:
         w = np.array([1 / k["bootstrap"]["ln_std"] ** 2 for k in use])
         x = np.array([math.log(k["gamma"]) for k in use])
@@ -276,6 +329,15 @@ def main():
             sp = json.loads(run([o.rheochaos, "spectrum", str(cut), "--method", "welch", "--json",
                                  "--output", str(spec_dir)]).stdout)
         (spec_dir / "spectrum_log.csv").unlink(missing_ok=True)
+        with open(spec_dir / "spectrum.csv") as f:  # kept compact: omega and C, 5 digits
+            lines = f.read().splitlines()
+        with open(spec_dir / "spectrum.csv", "w") as f:
+            for line in lines:
+                if line.startswith("#") or line.startswith("omega"):
+                    f.write((line if line.startswith("#") else "omega,c") + "\n")
+                else:
+                    w_, c_ = line.split(",")[:2]
+                    f.write(f"{float(w_):.6g},{float(c_):.5g}\n")
         if phi in a_of:
             a_run = a_of[phi]
         else:  # linear interpolation between the fitted packings, as dem_fit_windows.py
@@ -287,6 +349,12 @@ def main():
                  "dem_mean": float(g[m].mean()), "dem_std": float(g[m].std()),
                  "spectrum": {k: sp.get(k) for k in ("omega_peak", "period", "peaks", "background", "resolution",
                                                      "sample_interval", "samples", "stationary", "sampling_warning")}}
+        tab = read_csv(spec_dir / "spectrum.csv")
+        w_dem = np.array([float(r["omega"]) for r in tab])
+        c_dem = np.array([float(r["c"]) for r in tab])
+        smooth = np.convolve(c_dem, np.ones(9) / 9, mode="same")  # for the half-power point only
+        entry["spectrum"]["half_power_omega"] = half_power(w_dem, smooth, 0.02)
+        ms = None
         if gamma:
             # At the nominal stress, and on the plastic branch also at the stress where the model's
             # rate is the DEM's mean rate (the calibration of the Gamma fit).
@@ -298,6 +366,13 @@ def main():
                               for which, sv in sigmas.items()
                               for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]),
                                                 ("gamma_hi", result["gamma"]["hi"]))}
+        if gamma:
+            sv = ms if ms else sigma  # the matched stress on the plastic branch, else the nominal one
+            wm = np.linspace(0, w_dem.max(), 4000)
+            entry["model_spectrum_sigma"] = sv
+            entry["model_half_power_omega"] = {
+                label: half_power(wm, model_spectrum(a_run, b, c, sv, gv, tau, wm), 0.02)
+                for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]), ("gamma_hi", result["gamma"]["hi"]))}
         longs.append(entry)
         print(f"{name}: window {t0:.0f}-{t1:.0f}, DEM peak omega {sp.get('omega_peak')}", flush=True)
     result["long_runs"] = longs
@@ -337,22 +412,25 @@ def plot(out, result):
         cw = np.array([float(r["c"]) for r in tab])
         keep = w > 0
         ax[1, 0].loglog(w[keep], cw[keep], color=f"C{k}", lw=0.8,
-                        label=f"DEM φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}")
+                        label=f"DEM φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}, τ_f {entry['feedback_time']:g}")
+        if result.get("gamma"):
+            wm = w[keep]
+            cm = model_spectrum(entry["a"], result["model"]["b"], result["model"]["c"], entry["model_spectrum_sigma"],
+                                result["gamma"]["value"], entry["feedback_time"], wm)
+            low = (wm <= 0.02)
+            ax[1, 0].loglog(wm, cm * cw[keep][low].mean() / cm[low].mean(), color=f"C{k}", ls="--", lw=1.2)
         model = entry.get("model", {}).get("gamma_matched") or entry.get("model", {}).get("gamma_nominal")
         if model:
             for branch in model["homogeneous"]["omega"]:
                 if abs(branch[1]) > 0:
                     ax[1, 0].axvline(abs(branch[1]), color=f"C{k}", ls=":")
-            rates = [-br[0] for br in model["homogeneous"]["omega"] if br[0] < 0]
-            for r in rates:
-                ax[1, 0].axvline(r, color=f"C{k}", ls="--", lw=0.6)
         t, g = series(out / f"{entry['name']}_rate.csv")
         ax[1, 1].plot(t, g, color=f"C{k}", lw=0.4, label=f"φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}")
         ax[1, 1].axvspan(*entry["window"], color=f"C{k}", alpha=0.05)
     ax[1, 0].set_xlabel("ω (DEM units)")
     ax[1, 0].set_ylabel("C(ω) of the rate (Welch)")
-    ax[1, 0].set_title("long runs (feedback time 2): DEM spectra; dashed: the model's decay rates -Re Ω,\n"
-                       "dotted: its frequencies Im Ω (none: overdamped), fitted Γ", fontsize=8)
+    ax[1, 0].set_title("long runs: DEM spectra (solid); dashed: the model's |H(ω)|² (fitted Γ, white stress\n"
+                       "noise, scaled to the DEM below ω = 0.02); dotted: its Im Ω where the mode is complex", fontsize=8)
     ax[1, 0].legend(fontsize=7)
     ax[1, 1].set_yscale("symlog", linthresh=1e-5)
     ax[1, 1].set_xlabel("t")

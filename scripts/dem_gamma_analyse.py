@@ -370,6 +370,11 @@ def main():
             sv = ms if ms else sigma  # the matched stress on the plastic branch, else the nominal one
             wm = np.linspace(0, w_dem.max(), 4000)
             entry["model_spectrum_sigma"] = sv
+            fine = np.linspace(1e-5, w_dem.max(), 200000)
+            entry["model_spectrum_maximum"] = {}
+            for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]), ("gamma_hi", result["gamma"]["hi"])):
+                h = model_spectrum(a_run, b, c, sv, gv, tau, fine)
+                entry["model_spectrum_maximum"][label] = {"omega": float(fine[h.argmax()]), "over_zero": float(h.max() / h[0])}
             entry["model_half_power_omega"] = {
                 label: half_power(wm, model_spectrum(a_run, b, c, sv, gv, tau, wm), 0.02)
                 for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]), ("gamma_hi", result["gamma"]["hi"]))}

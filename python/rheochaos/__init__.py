@@ -446,14 +446,16 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
               length: float = 10.0, points: int = 65, plate_mass: float = 1.0, gamma_min: float = 1e-5,
               gamma_max: float = 1.0, **model_kwargs: Any) -> dict:
     """Fits Gamma to the mean strain rate after a stress step from ``sigma_before`` to ``sigma``
-    at ``t_step``, as ``rheochaos fit gamma --json``: gamma, gamma_err, gamma_profile_lo,
-    gamma_profile_hi, chi2, chi2_dof, dof, points, errors_given, converged, why, integrations,
-    t, gdot, gdot_model, residuals, warnings.
+    at ``t_step``, as ``rheochaos fit gamma --json``: gamma, gamma_err, gamma_at_bound,
+    gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, points, errors_given, converged,
+    why, integrations, t, gdot, gdot_model, residuals, warnings.
 
-    ``data``: a time_series.csv (model or DEM run), or give arrays ``t``, ``gdot`` (optionally
-    ``gdot_err``); rows up to ``t_step`` are dropped. The model integrated: ``phi``, ``bc``
-    (walls | top | plate), ``length``, ``points``, ``plate_mass`` and the model keyword
-    arguments (except gamma); the starting scan of Gamma spans [``gamma_min``, ``gamma_max``].
+    ``data``: a time_series.csv (model or DEM run; a ``mean_gdot_err`` column weights the
+    points), or give arrays ``t``, ``gdot`` (optionally ``gdot_err``); rows up to ``t_step`` are
+    dropped. The model integrated: ``phi``, ``bc`` (walls | top | plate), ``length``,
+    ``points``, ``plate_mass`` and the model keyword arguments (except gamma); the starting
+    scan of Gamma spans [``gamma_min``, ``gamma_max``], and Gamma is not fitted below
+    ``gamma_min`` (``gamma_at_bound`` says when it ends there).
     Raises ValueError for bad input, FitError (with ``.result``) when the fit does not converge.
     """
     import numpy as np

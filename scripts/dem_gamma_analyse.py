@@ -104,9 +104,9 @@ def matched_sigma(a, b, c, rate, lo=2e-3, hi=5e-2):
     return 0.5 * (lo + hi)
 
 
-def fit_gamma(bin_, path, a, b, c, s0, s1):
+def fit_gamma(bin_, path, a, b, c, s0, s1, tau=TAU_STEP):
     cmd = [bin_, "fit", "gamma", str(path), "--json", "--phi", str(PHI), "--a", repr(a), "--b", repr(b),
-           "--c", repr(c), "--bc", "plate", "--length", str(LAYER), "--plate-mass", repr(TAU_STEP / LAYER),
+           "--c", repr(c), "--bc", "plate", "--length", str(LAYER), "--plate-mass", repr(tau / LAYER),
            "--points", "9", "--sigma-before", str(s0), "--sigma", str(s1), "--gamma-min", "1e-4",
            "--gamma-max", "10"]
     out = run(cmd)
@@ -176,6 +176,18 @@ def model_spectrum(a, b, c, sigma, gamma, tau, omega):
     return np.abs(h) ** 2
 
 
+def integrate_cell(bin_, phi, a, b, c, sigma, gamma, tau, t_end=20000.0):
+    """The model's feedback cell integrated from stationary flow with the default random
+    perturbation: mean and std of <gdot> over the second half (steady: std ~ 0)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [bin_, "integrate", "--json", "--phi", str(phi), "--a", repr(a), "--b", repr(b), "--c", repr(c),
+               "--sigma", repr(sigma), "--gamma", repr(gamma), "--bc", "plate", "--length", str(LAYER),
+               "--plate-mass", repr(tau / LAYER), "--points", "9", "--t-end", repr(t_end), "--output", tmp]
+        j = json.loads(run(cmd).stdout)
+    return {"mean_gdot": j["mean_gdot"], "std_gdot": j["std_gdot"], "status": j["status"],
+            "command": " ".join(cmd[1:-2])}
+
+
 def half_power(omega, power, reference):
     """The lowest frequency above `reference` where the power falls to half its mean below it."""
     low = power[(omega > 0) & (omega <= reference)].mean()
@@ -210,10 +222,11 @@ def main():
 
     # 1. Seed tables and means.
     cases = []
-    for n in (1000, 4000):
+    for n, tau in ((1000, TAU_STEP), (4000, TAU_STEP), (1000, 2.0)):
+        suffix = "" if tau == TAU_STEP else f"_feedback{tau:g}"
         for direction, s0, s1 in (("up", SIGMA_LO, SIGMA_HI), ("down", SIGMA_HI, SIGMA_LO)):
-            seeds_csv = out / f"step_{direction}_N{n}_seeds.csv"
-            paths = sorted(runs.glob(f"step_{direction}_N{n}_seed*/time_series.csv"),
+            seeds_csv = out / f"step_{direction}_N{n}{suffix}_seeds.csv"
+            paths = sorted(runs.glob(f"step_{direction}_N{n}{suffix}_seed*/time_series.csv"),
                            key=lambda p: int(p.parent.name.split("seed")[1]))
             if paths:
                 rows, pres = [], []
@@ -223,7 +236,7 @@ def main():
                     pres.append(pre)
                 with open(seeds_csv, "w") as f:
                     f.write(f"# DEM stress step phi {PHI}, N {n}, sigma {s0} -> {s1} at t = {T_STEP}, feedback time "
-                            f"{TAU_STEP}; rate per seed (bin means; t since the step, bin ends below 20, centres above);"
+                            f"{tau:g}; rate per seed (bin means; t since the step, bin ends below 20, centres above);"
                             f" row 'pre': mean over the 200 time units before the step\n")
                     f.write("t," + ",".join(p.parent.name.split("_")[-1] for p in paths) + "\n")
                     f.write("pre," + ",".join(f"{v:.4g}" for v in pres) + "\n")
@@ -236,13 +249,13 @@ def main():
             pre = np.array([float(tab[0][k]) for k in names])
             t = np.array([float(r["t"]) for r in tab[1:]])
             matrix = np.array([[float(r[k]) for r in tab[1:]] for k in names])
-            mean_csv = out / f"step_{direction}_N{n}.csv"
-            write_mean(mean_csv, t, matrix, f", phi {PHI}, N {n}, sigma {s0} -> {s1}")
-            fit = fit_gamma(o.rheochaos, mean_csv, a, b, c, s0, s1)  # as the flow-curve fit has it
+            mean_csv = out / f"step_{direction}_N{n}{suffix}.csv"
+            write_mean(mean_csv, t, matrix, f", phi {PHI}, N {n}, sigma {s0} -> {s1}, feedback time {tau:g}")
+            fit = fit_gamma(o.rheochaos, mean_csv, a, b, c, s0, s1, tau)  # as the flow-curve fit has it
             late = t > 100
             before, after = float(pre.mean()), float(matrix[:, late].mean())
             m0, m1 = matched_sigma(a, b, c, before), matched_sigma(a, b, c, after)
-            matched = fit_gamma(o.rheochaos, mean_csv, a, b, c, m0, m1)
+            matched = fit_gamma(o.rheochaos, mean_csv, a, b, c, m0, m1, tau)
             full_err = matrix.std(axis=0, ddof=1) / math.sqrt(matrix.shape[0])
             boot = []
             with tempfile.TemporaryDirectory() as tmp:
@@ -251,10 +264,10 @@ def main():
                     write_mean(Path(tmp) / "b.csv", t, matrix[pick], err=full_err)
                     b0 = matched_sigma(a, b, c, float(pre[pick].mean()))
                     b1 = matched_sigma(a, b, c, float(matrix[pick][:, late].mean()))
-                    boot.append(fit_gamma(o.rheochaos, Path(tmp) / "b.csv", a, b, c, b0, b1)["gamma"])
+                    boot.append(fit_gamma(o.rheochaos, Path(tmp) / "b.csv", a, b, c, b0, b1, tau)["gamma"])
             boot = np.array(boot)
             lg = np.log(boot)
-            case = {"n": n, "direction": direction, "sigma_before": s0, "sigma_after": s1, "seeds": len(names),
+            case = {"n": n, "feedback_time": tau, "direction": direction, "sigma_before": s0, "sigma_after": s1, "seeds": len(names),
                     "rate_before_dem": before, "rate_before_dem_err": float(pre.std(ddof=1) / math.sqrt(len(pre))),
                     "rate_after_dem": after,
                     "rate_after_dem_err": float(matrix[:, late].mean(axis=1).std(ddof=1) / math.sqrt(len(names))),
@@ -272,17 +285,17 @@ def main():
                                   "ln_std": float(lg.std(ddof=1)),
                                   "at_floor": int(np.sum(boot <= 1.0001e-4))},
                     "command": matched["command"]}
-            with open(out / f"fit_{direction}_N{n}.csv", "w") as f:
+            with open(out / f"fit_{direction}_N{n}{suffix}.csv", "w") as f:
                 f.write("t,gdot,gdot_err,gdot_model_as_is,gdot_model_matched\n")
                 for ti, gi, ei, mi, mm in zip(fit["t"], matrix.mean(axis=0), matrix.std(axis=0, ddof=1) / math.sqrt(len(names)),
                                               fit["gdot_model"], matched["gdot_model"]):
                     f.write(f"{ti:.6g},{gi:.5g},{ei:.4g},{mi:.6g},{mm:.6g}\n")
-            print(f"N {n} {direction}: as is Gamma = {fit['gamma']:.4g} chi2/dof {fit['chi2_dof']:.3g}; matched sigma "
+            print(f"N {n} tau_f {tau:g} {direction}: as is Gamma = {fit['gamma']:.4g} chi2/dof {fit['chi2_dof']:.3g}; matched sigma "
                   f"{m0:.5g} -> {m1:.5g}: Gamma = {matched['gamma']:.4g} (profile {matched['gamma_profile_lo']}, "
                   f"{matched['gamma_profile_hi']}), chi2/dof {matched['chi2_dof']:.3g}; bootstrap median "
                   f"{np.median(boot):.4g} [{np.percentile(boot, 16):.4g}, {np.percentile(boot, 84):.4g}]", flush=True)
             case["ringing"] = ringing(t, matrix, 1 if direction == "up" else -1, rng)
-            case["model_modes"] = {label: stability(o.rheochaos, PHI, a, b, c, m1, gv, k=1 / math.sqrt(TAU_STEP), tau=TAU_STEP)["omega"]
+            case["model_modes"] = {label: stability(o.rheochaos, PHI, a, b, c, m1, gv, k=1 / math.sqrt(tau), tau=tau)["omega"]
                                    for label, gv in (("gamma", matched["gamma"]),)}
             print(f"  ringing {case['ringing']}; model modes {case['model_modes']}", flush=True)
             cases.append(case)
@@ -291,8 +304,10 @@ def main():
     result["model"]["gdot_hi"] = flow_curve(a, b, c, SIGMA_HI)
 
     # 2. Gamma: the bootstrap-weighted mean of ln Gamma over the cases whose fit is not at the
-    # floor (nor more than 5 % of their resamples).
-    use = [k for k in cases if not k["gamma_at_bound"] and k["bootstrap"]["at_floor"] <= 0.05 * k["bootstrap"]["resamples"]]
+    # floor (nor more than 5 % of their resamples), feedback time 0.5; the feedback time 2 steps
+    # are the check that Gamma does not depend on the apparatus.
+    use = [k for k in cases if k["feedback_time"] == TAU_STEP and not k["gamma_at_bound"]
+           and k["bootstrap"]["at_floor"] <= 0.05 * k["bootstrap"]["resamples"]]
     if use:
         w = np.array([1 / k["bootstrap"]["ln_std"] ** 2 for k in use])
         x = np.array([math.log(k["gamma"]) for k in use])
@@ -300,7 +315,7 @@ def main():
         err = float(1 / math.sqrt(w.sum()))
         chi2 = float((w * (x - mean) ** 2).sum())
         result["gamma"] = {"value": math.exp(mean), "ln_err": err, "lo": math.exp(mean - err), "hi": math.exp(mean + err),
-                           "cases": [f"{k['direction']} N {k['n']}" for k in use], "chi2": chi2, "dof": len(use) - 1}
+                           "cases": [f"{k['direction']} N {k['n']} tau_f {k['feedback_time']:g}" for k in use], "chi2": chi2, "dof": len(use) - 1}
     gamma = result.get("gamma", {}).get("value")
 
     # 3. Long runs: spectra of the DEM in their flowing window, and the model's modes.
@@ -375,11 +390,13 @@ def main():
             for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]), ("gamma_hi", result["gamma"]["hi"])):
                 h = model_spectrum(a_run, b, c, sv, gv, tau, fine)
                 entry["model_spectrum_maximum"][label] = {"omega": float(fine[h.argmax()]), "over_zero": float(h.max() / h[0])}
+            entry["model_integration"] = integrate_cell(o.rheochaos, phi, a_run, b, c, sv, gamma, tau)
             entry["model_half_power_omega"] = {
                 label: half_power(wm, model_spectrum(a_run, b, c, sv, gv, tau, wm), 0.02)
                 for label, gv in (("gamma", gamma), ("gamma_lo", result["gamma"]["lo"]), ("gamma_hi", result["gamma"]["hi"]))}
         longs.append(entry)
-        print(f"{name}: window {t0:.0f}-{t1:.0f}, DEM peak omega {sp.get('omega_peak')}", flush=True)
+        print(f"{name}: window {t0:.0f}-{t1:.0f}, DEM peak omega {sp.get('omega_peak')}; model integrated: "
+              f"{entry.get('model_integration')}", flush=True)
     result["long_runs"] = longs
     with open(out / "gamma_loop.json", "w") as f:
         json.dump(result, f, indent=1)
@@ -390,10 +407,12 @@ def plot(out, result):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    fig, ax = plt.subplots(3, 2, figsize=(11, 12))
     for k, case in enumerate(result["steps"]):
-        col = ax[0, 0] if case["direction"] == "up" else ax[0, 1]
-        tab = read_csv(out / f"fit_{case['direction']}_N{case['n']}.csv")
+        row = 0 if case["feedback_time"] == TAU_STEP else 1
+        col = ax[row, 0] if case["direction"] == "up" else ax[row, 1]
+        suffix = "" if case["feedback_time"] == TAU_STEP else f"_feedback{case['feedback_time']:g}"
+        tab = read_csv(out / f"fit_{case['direction']}_N{case['n']}{suffix}.csv")
         t = np.array([float(r["t"]) for r in tab])
         g, e, raw, mdl = (np.array([float(r[c]) for r in tab])
                           for c in ("gdot", "gdot_err", "gdot_model_as_is", "gdot_model_matched"))
@@ -404,11 +423,11 @@ def plot(out, result):
                  label=f"model, σ matched to the DEM's rates: Γ = {case['gamma']:.3g}")
         col.plot(t, raw, color=colour, ls=":", lw=1.0,
                  label=f"model, nominal σ: Γ = {case['as_is']['gamma']:.3g} (χ²/dof {case['as_is']['chi2_dof']:.0f})")
-    for col, title in ((ax[0, 0], f"stress step {SIGMA_LO} → {SIGMA_HI}"), (ax[0, 1], f"stress step {SIGMA_HI} → {SIGMA_LO}")):
         col.set_xscale("log")
         col.set_xlabel("time since the step (DEM units)")
         col.set_ylabel("mean strain rate")
-        col.set_title(f"φ = {PHI}, {title}, feedback time {TAU_STEP}", fontsize=9)
+        s0, s1 = case["sigma_before"], case["sigma_after"]
+        col.set_title(f"φ = {PHI}, stress step {s0} → {s1}, feedback time {case['feedback_time']:g}", fontsize=9)
         col.legend(fontsize=7)
     for k, entry in enumerate(result["long_runs"]):
         path = out / f"spectrum_{entry['name']}" / "spectrum.csv"
@@ -416,32 +435,32 @@ def plot(out, result):
         w = np.array([float(r["omega"]) for r in tab])
         cw = np.array([float(r["c"]) for r in tab])
         keep = w > 0
-        ax[1, 0].loglog(w[keep], cw[keep], color=f"C{k}", lw=0.8,
+        ax[2, 0].loglog(w[keep], cw[keep], color=f"C{k}", lw=0.8,
                         label=f"DEM φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}, τ_f {entry['feedback_time']:g}")
         if result.get("gamma"):
             wm = w[keep]
             cm = model_spectrum(entry["a"], result["model"]["b"], result["model"]["c"], entry["model_spectrum_sigma"],
                                 result["gamma"]["value"], entry["feedback_time"], wm)
             low = (wm <= 0.02)
-            ax[1, 0].loglog(wm, cm * cw[keep][low].mean() / cm[low].mean(), color=f"C{k}", ls="--", lw=1.2)
+            ax[2, 0].loglog(wm, cm * cw[keep][low].mean() / cm[low].mean(), color=f"C{k}", ls="--", lw=1.2)
         model = entry.get("model", {}).get("gamma_matched") or entry.get("model", {}).get("gamma_nominal")
         if model:
             for branch in model["homogeneous"]["omega"]:
                 if abs(branch[1]) > 0:
-                    ax[1, 0].axvline(abs(branch[1]), color=f"C{k}", ls=":")
+                    ax[2, 0].axvline(abs(branch[1]), color=f"C{k}", ls=":")
         t, g = series(out / f"{entry['name']}_rate.csv")
-        ax[1, 1].plot(t, g, color=f"C{k}", lw=0.4, label=f"φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}")
-        ax[1, 1].axvspan(*entry["window"], color=f"C{k}", alpha=0.05)
-    ax[1, 0].set_xlabel("ω (DEM units)")
-    ax[1, 0].set_ylabel("C(ω) of the rate (Welch)")
-    ax[1, 0].set_title("long runs: DEM spectra (solid); dashed: the model's |H(ω)|² (fitted Γ, white stress\n"
+        ax[2, 1].plot(t, g, color=f"C{k}", lw=0.4, label=f"φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}")
+        ax[2, 1].axvspan(*entry["window"], color=f"C{k}", alpha=0.05)
+    ax[2, 0].set_xlabel("ω (DEM units)")
+    ax[2, 0].set_ylabel("C(ω) of the rate (Welch)")
+    ax[2, 0].set_title("long runs: DEM spectra (solid); dashed: the model's |H(ω)|² (fitted Γ, white stress\n"
                        "noise, scaled to the DEM below ω = 0.02); dotted: its Im Ω where the mode is complex", fontsize=8)
-    ax[1, 0].legend(fontsize=7)
-    ax[1, 1].set_yscale("symlog", linthresh=1e-5)
-    ax[1, 1].set_xlabel("t")
-    ax[1, 1].set_ylabel("rate")
-    ax[1, 1].set_title("long runs' rate (shaded: the window of the spectra)", fontsize=9)
-    ax[1, 1].legend(fontsize=7)
+    ax[2, 0].legend(fontsize=7)
+    ax[2, 1].set_yscale("symlog", linthresh=1e-5)
+    ax[2, 1].set_xlabel("t")
+    ax[2, 1].set_ylabel("rate")
+    ax[2, 1].set_title("long runs' rate (shaded: the window of the spectra)", fontsize=9)
+    ax[2, 1].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out / "gamma_loop.png", dpi=110)
 

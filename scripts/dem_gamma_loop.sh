@@ -2,10 +2,11 @@
 # Gamma from DEM stress steps, and the oscillation frequency it predicts (issue 10, "the loop
 # that proves it works"; data/dem_fit/README.md, section "Gamma"; README "Fitting").
 #
-#   scripts/dem_gamma_loop.sh steps OUT N SEED... [BIN]
+#   scripts/dem_gamma_loop.sh steps OUT N SEED... [tau=T] [BIN]
 #                       stress steps up (0.007 -> 0.0095) and down (0.0095 -> 0.007) at
-#                       phi = 0.805 in the Lees-Edwards cell with rate feedback (time 0.5),
-#                       one fresh packing per seed, step at t = 300, to t = 500
+#                       phi = 0.805 in the Lees-Edwards cell with rate feedback (time 0.5, or
+#                       T: run names then end in _feedbackT), one fresh packing per seed, step
+#                       at t = 300, to t = 500, sampled (and the rate updated) every 0.2
 #   scripts/dem_gamma_loop.sh long OUT N PHI SIGMA T_END [FEEDBACK] [BIN]
 #                       one long stress-controlled run, seed 1, for spectra: feedback time 2
 #                       (as data/dem_fit's series_* runs) sampled every time unit, or FEEDBACK
@@ -34,15 +35,18 @@ dem() {  # dem DIR ARGS...: one `dem stress` run, skipped when done
 case $stage in
 steps)
   out=${2:?output directory}; n=${3:?particles}; shift 3
-  seeds=(); BIN=build/bin/rheochaos
-  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else seeds+=("$s"); fi; done
+  seeds=(); BIN=build/bin/rheochaos; tau=$feedback_step
+  for s in "$@"; do
+    if [[ $s == */* ]]; then BIN=$s; elif [[ $s == tau=* ]]; then tau=${s#tau=}; else seeds+=("$s"); fi
+  done
+  suffix=; [[ $tau == "$feedback_step" ]] || suffix=_feedback$tau
   mkdir -p "$out"
   for seed in "${seeds[@]}"; do
     common=(--particles "$n" --phi $phi_step --seed "$seed" --dt 0.05 --drive step --t-change $t_step
-            --t-end $t_end_step --feedback-time $feedback_step --sample-every 4)
-    dem "$out/step_up_N${n}_seed$seed" "${common[@]}" --sigma $sigma_lo --sigma-final $sigma_hi --initial-rate 0.005
-    dem "$out/step_down_N${n}_seed$seed" "${common[@]}" --sigma $sigma_hi --sigma-final $sigma_lo --initial-rate 0.01
-    echo "$(date -u +%H:%M:%S) seed $seed done (N $n)"
+            --t-end $t_end_step --feedback-time "$tau" --sample-every 4)
+    dem "$out/step_up_N${n}${suffix}_seed$seed" "${common[@]}" --sigma $sigma_lo --sigma-final $sigma_hi --initial-rate 0.005
+    dem "$out/step_down_N${n}${suffix}_seed$seed" "${common[@]}" --sigma $sigma_hi --sigma-final $sigma_lo --initial-rate 0.01
+    echo "$(date -u +%H:%M:%S) seed $seed done (N $n, feedback time $tau)"
   done
   ;;
 long)
@@ -63,7 +67,8 @@ analyse)
 all)
   data=${2:?data directory}; out=${3:?run directory}; BIN=${4:-build/bin/rheochaos}
   "$0" steps "$out" 1000 $(seq 1 24) "$BIN"
-  "$0" steps "$out" 4000 $(seq 1 6) "$BIN"
+  "$0" steps "$out" 4000 $(seq 1 12) "$BIN"
+  "$0" steps "$out" 1000 $(seq 1 24) tau=2 "$BIN"   # the long runs' feedback: Gamma should not change
   "$0" long "$out" 4000 0.805 0.00008 20000 "$BIN"      # inside the predicted time-dependent window
   "$0" long "$out" 1000 0.8005 0.0001 20000 "$BIN"
   "$0" long "$out" 4000 0.805 0.005 20000 "$BIN"        # plastic branch

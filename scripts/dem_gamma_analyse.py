@@ -18,6 +18,13 @@ The experiment and its model (DEM units throughout; Gamma is a strain):
   m = d gdot0/d sigma, g' = d gdot/d sigma): the model's dispersion relation at k^2 = 1/tau_f,
   which `rheochaos stability --bc plate` gives as the lowest allowed k. Modes inside the
   periodic cell (k = 2 pi n/L_y, density rho: k^2/rho in the PDE with rho = 1) are listed too.
+
+What it does: per step case (N, feedback time, up/down) the seed table and mean, `fit gamma`
+at the nominal stresses and at the stresses where fit B's g equals the DEM's stationary rates
+before and after the step, a bootstrap over seeds, the response's extrema and recovery time;
+Gamma combined over the feedback-time-0.5 cases; per long run the Welch spectrum of its
+flowing window, the model cell's modes (stability), its linear noise response |H|^2 and an
+integration (integrate --bc plate); gamma_loop.json and gamma_loop.png.
 """
 import argparse
 import csv
@@ -154,7 +161,7 @@ def features(t, y, sign):
     return [float(t[i1]), float(y[i1]), float(t[i2]), float(y[i2]), float(late), recovery]
 
 
-def ringing(t, matrix, sign, rng, resamples=200):
+def response_features(t, matrix, sign, rng, resamples=200):
     """features() of the seed mean, with bootstrap standard errors over the seeds."""
     names = ["t_first", "rate_first", "t_second", "rate_second", "rate_late", "recovery_time"]
     value = features(t, matrix.mean(axis=0), sign)
@@ -294,10 +301,10 @@ def main():
                   f"{m0:.5g} -> {m1:.5g}: Gamma = {matched['gamma']:.4g} (profile {matched['gamma_profile_lo']}, "
                   f"{matched['gamma_profile_hi']}), chi2/dof {matched['chi2_dof']:.3g}; bootstrap median "
                   f"{np.median(boot):.4g} [{np.percentile(boot, 16):.4g}, {np.percentile(boot, 84):.4g}]", flush=True)
-            case["ringing"] = ringing(t, matrix, 1 if direction == "up" else -1, rng)
+            case["response_features"] = response_features(t, matrix, 1 if direction == "up" else -1, rng)
             case["model_modes"] = {label: stability(o.rheochaos, PHI, a, b, c, m1, gv, k=1 / math.sqrt(tau), tau=tau)["omega"]
                                    for label, gv in (("gamma", matched["gamma"]),)}
-            print(f"  ringing {case['ringing']}; model modes {case['model_modes']}", flush=True)
+            print(f"  features {case['response_features']}; model modes {case['model_modes']}", flush=True)
             cases.append(case)
     result["steps"] = cases
     result["model"]["gdot_lo"] = flow_curve(a, b, c, SIGMA_LO)

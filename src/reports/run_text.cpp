@@ -98,6 +98,11 @@ std::string to_text(const analysis::SpectrumReport& report, const analysis::Unif
 
 std::string to_text(const fit::GammaFit& r) {
   std::string out;
+  if (r.gamma.at_bound) {  // the covariance error means nothing at the bound: an upper limit only
+    append(out, "Gamma <= %.6g (at its lower bound %.6g), chi2/dof = %.4g, %zu points, %zu integrations\n",
+           r.profile_hi, r.gamma.value, r.chi2_dof, r.points, r.integrations);
+    return out;
+  }
   append(out, "Gamma = %.6g +- %.2g (profile interval [%.6g, %.6g]), chi2/dof = %.4g, %zu points, %zu integrations\n",
          r.gamma.value, r.gamma.error, r.profile_lo, r.profile_hi, r.chi2_dof, r.points, r.integrations);
   return out;

@@ -243,6 +243,22 @@ TEST(CliFit, GammaFromAStressStepTimeSeries) {
   EXPECT_EQ(w.at("gamma_at_bound"), false);
   EXPECT_NEAR(w.at("gamma").get<double>(), 0.03, 4 * w.at("gamma_err").get<double>());
   EXPECT_LT(w.at("chi2_dof").get<double>(), 2.0);  // scatter ~0.07 %, errors 0.1 %
+  // A response without a visible transient (Γ = 1e-5) and --gamma-min 1e-3: an upper limit.
+  {
+    const auto fast = rheochaos::fit::step_response(e, 1e-5, t);
+    rheochaos::io::TimeSeriesWriter series(dir / "fast.csv", {});
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      rheochaos::io::TimeSeriesRow row;
+      row.t = 1.0 + t[i];
+      row.mean_gdot = fast[i];
+      series.write(row);
+    }
+  }
+  const auto floor = rheochaos_run("fit gamma " + (dir / "fast.csv").string() +
+                                   " --phi 0.78 --sigma-before 0.3 --sigma 0.4 --t-step 1 --length 1 --points 17 --gamma-min 1e-3");
+  EXPECT_EQ(floor.exit_code, 0) << floor.err;
+  EXPECT_NE(floor.out.find("at its lower bound 0.001"), std::string::npos) << floor.out;
+  EXPECT_NE(floor.err.find("upper limit"), std::string::npos) << floor.err;
   const auto bad = rheochaos_run("fit gamma " + (dir / "time_series.csv").string() + " --phi 0.81 --sigma-before 0.3 --sigma 0.4");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("no flowing state"), std::string::npos) << bad.err;

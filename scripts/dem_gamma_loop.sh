@@ -62,7 +62,7 @@ long)
   ;;
 analyse)
   data=${2:?data directory}; out=${3:?run directory}; BIN=${4:-build/bin/rheochaos}
-  /usr/bin/python3 "$here/dem_gamma_analyse.py" "$data" "$out" --rheochaos "$BIN"
+  nice -n 19 /usr/bin/python3 "$here/dem_gamma_analyse.py" "$data" "$out" --rheochaos "$BIN"
   ;;
 all)
   data=${2:?data directory}; out=${3:?run directory}; BIN=${4:-build/bin/rheochaos}

@@ -331,11 +331,16 @@ def main():
         name = path.parent.name if path.name == "time_series.csv" else path.name.replace("_rate.csv", "")
         parts = name.split("_")
         phi, n, sigma = float(parts[1][3:]), int(parts[2][1:]), float(parts[3][5:])
-        tau = float(parts[4][8:]) if len(parts) > 4 else TAU_LONG
+        tau, seed = TAU_LONG, 1
+        for part in parts[4:]:
+            if part.startswith("feedback"):
+                tau = float(part[8:])
+            elif part.startswith("seed"):
+                seed = int(part[4:])
         t, g = series(path)
         if path.name == "time_series.csv":
             with open(out / f"{name}_rate.csv", "w") as f:
-                f.write(f"# DEM long stress-controlled run phi {phi} N {n} sigma {sigma}, feedback time {tau}, seed 1\n")
+                f.write(f"# DEM long stress-controlled run phi {phi} N {n} sigma {sigma}, feedback time {tau}, seed {seed}\n")
                 f.write("t,mean_gdot\n")
                 for ti, gi in zip(t, g):
                     f.write(f"{ti:.6g},{gi:.4g}\n")
@@ -367,7 +372,7 @@ def main():
             lo = max(p for p in ps if p < phi)
             hi = min(p for p in ps if p > phi)
             a_run = a_of[lo] + (a_of[hi] - a_of[lo]) * (phi - lo) / (hi - lo)
-        entry = {"name": name, "phi": phi, "n": n, "sigma": sigma, "feedback_time": tau, "a": a_run, "window": [t0, t1],
+        entry = {"name": name, "phi": phi, "n": n, "sigma": sigma, "feedback_time": tau, "seed": seed, "a": a_run, "window": [t0, t1],
                  "dem_mean": float(g[m].mean()), "dem_std": float(g[m].std()),
                  "spectrum": {k: sp.get(k) for k in ("omega_peak", "period", "peaks", "background", "resolution",
                                                      "sample_interval", "samples", "stationary", "sampling_warning")}}
@@ -443,7 +448,8 @@ def plot(out, result):
         cw = np.array([float(r["c"]) for r in tab])
         keep = w > 0
         ax[2, 0].loglog(w[keep], cw[keep], color=f"C{k}", lw=0.8,
-                        label=f"DEM φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}, τ_f {entry['feedback_time']:g}")
+                        label=f"DEM φ {entry['phi']}, N {entry['n']}, σ {entry['sigma']:g}, τ_f {entry['feedback_time']:g}"
+                              + (f", seed {entry['seed']}" if entry.get("seed", 1) != 1 else ""))
         if result.get("gamma"):
             wm = w[keep]
             cm = model_spectrum(entry["a"], result["model"]["b"], result["model"]["c"], entry["model_spectrum_sigma"],

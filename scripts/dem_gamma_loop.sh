@@ -7,8 +7,8 @@
 #                       phi = 0.805 in the Lees-Edwards cell with rate feedback (time 0.5, or
 #                       T: run names then end in _feedbackT), one fresh packing per seed, step
 #                       at t = 300, to t = 500, sampled (and the rate updated) every 0.2
-#   scripts/dem_gamma_loop.sh long OUT N PHI SIGMA T_END [FEEDBACK] [BIN]
-#                       one long stress-controlled run, seed 1, for spectra: feedback time 2
+#   scripts/dem_gamma_loop.sh long OUT N PHI SIGMA T_END [FEEDBACK] [seed=S] [BIN]
+#                       one long stress-controlled run, seed 1 (or S), for spectra: feedback time 2
 #                       (as data/dem_fit's series_* runs) sampled every time unit, or FEEDBACK
 #                       (the steps' 0.5) sampled every 0.5
 #   scripts/dem_gamma_loop.sh analyse DATA OUT [BIN]
@@ -51,12 +51,15 @@ steps)
   ;;
 long)
   out=${2:?output directory}; n=${3:?particles}; phi=${4:?phi}; sigma=${5:?sigma}; t_end=${6:?t_end}; shift 6
-  feedback=2 sample=20 BIN=build/bin/rheochaos
-  for s in "$@"; do if [[ $s == */* ]]; then BIN=$s; else feedback=$s sample=10; fi; done
+  feedback=2 sample=20 seed=1 BIN=build/bin/rheochaos
+  for s in "$@"; do
+    if [[ $s == */* ]]; then BIN=$s; elif [[ $s == seed=* ]]; then seed=${s#seed=}; else feedback=$s sample=10; fi
+  done
   mkdir -p "$out"
   name=long_phi${phi}_N${n}_sigma$sigma; [[ $feedback == 2 ]] || name=${name}_feedback$feedback
+  [[ $seed == 1 ]] || name=${name}_seed$seed
   echo "$(date -u +%H:%M:%S) start $name"
-  dem "$out/$name" --particles "$n" --phi "$phi" --seed 1 --dt 0.05 --sigma "$sigma" \
+  dem "$out/$name" --particles "$n" --phi "$phi" --seed "$seed" --dt 0.05 --sigma "$sigma" \
     --feedback-time "$feedback" --initial-rate 0.001 --t-end "$t_end" --sample-every $sample
   echo "$(date -u +%H:%M:%S) done  $name"
   ;;
@@ -70,7 +73,9 @@ all)
   "$0" steps "$out" 4000 $(seq 1 12) "$BIN"
   "$0" steps "$out" 1000 $(seq 1 24) tau=2 "$BIN"   # the long runs' feedback: Gamma should not change
   "$0" long "$out" 4000 0.805 0.00008 20000 "$BIN"      # inside the predicted time-dependent window
+  "$0" long "$out" 4000 0.805 0.00008 20000 seed=2 "$BIN"
   "$0" long "$out" 1000 0.8005 0.0001 20000 "$BIN"
+  "$0" long "$out" 1000 0.8005 0.0001 20000 seed=2 "$BIN"
   "$0" long "$out" 4000 0.805 0.005 20000 "$BIN"        # plastic branch
   "$0" long "$out" 1000 0.805 0.0095 20000 0.5 "$BIN"   # the steps' stresses and feedback
   "$0" long "$out" 1000 0.805 0.007 20000 0.5 "$BIN"

@@ -339,11 +339,14 @@ def main():
                 seed = int(part[4:])
         t, g = series(path)
         if path.name == "time_series.csv":
+            every = max(1, int(round(1.0 / (t[1] - t[0]))))  # keep a sample per time unit
+            t, g = t[::every], g[::every]
             with open(out / f"{name}_rate.csv", "w") as f:
                 f.write(f"# DEM long stress-controlled run phi {phi} N {n} sigma {sigma}, feedback time {tau}, seed {seed}\n")
                 f.write("t,mean_gdot\n")
                 for ti, gi in zip(t, g):
                     f.write(f"{ti:.6g},{gi:.4g}\n")
+            t, g = series(out / f"{name}_rate.csv")  # what the shipped data reproduce
         t0, t1 = flowing_window(t, g)
         m = (t >= t0) & (t <= t1)
         with tempfile.TemporaryDirectory() as tmp:
@@ -475,7 +478,7 @@ def plot(out, result):
     ax[2, 1].set_title("long runs' rate (shaded: the window of the spectra)", fontsize=9)
     ax[2, 1].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out / "gamma_loop.png", dpi=110)
+    fig.savefig(out / "gamma_loop.png", dpi=90)
 
 
 if __name__ == "__main__":

@@ -152,16 +152,38 @@ long peak_rss_kb() {
   return -1;
 }
 
-// Memory: an N = 10^5 sheared system (preparation included in the peak).
+long rss_kb() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// Resets the process's peak resident set size (VmHWM) to the current one (Linux ≥ 4.0).
+void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+// Memory: an N = 10^5 packing prepared and sheared for 20 steps. VmHWM is a process-wide high-water
+// mark, so after other benchmarks in the same process it would report their peak (68.6 MB after
+// BM_DemShear/100000 in one run, against 45 MB alone): it is reset first, and the resident size
+// at the start (other benchmarks' cached packings, freed heap) is reported with it.
 void BM_DemMemory100k(benchmark::State& state) {
-  const auto& pk = packing(100000);
+  reset_peak_rss();
+  const long start_kb = rss_kb();
   for (auto _ : state) {
+    dem::PackingSettings ps;
+    ps.particles = 100000;
+    ps.phi = 0.80;
+    ps.seed = 1;
+    const dem::Packing pk = dem::prepare_packing(ps);
     dem::SimulationSettings s;
     dem::Simulation sim(pk.particles, pk.box, s);
     sim.set_shear_rate(0.01, true);
     sim.run(20);
   }
   state.counters["peak_rss_MB"] = static_cast<double>(peak_rss_kb()) / 1024.0;
+  state.counters["rss_at_start_MB"] = static_cast<double>(start_kb) / 1024.0;
 }
 
 }  // namespace

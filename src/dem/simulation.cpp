@@ -215,10 +215,67 @@ struct ForcePass {
   const std::uint32_t *first, *second, *off, *inc, *rows;
   double *xi, *pfx, *pfy, *pft;
   std::uint8_t* state;
-  const double *x, *y, *rad, *mass, *inertia;
+  double *x, *y;
+  const double *rad, *mass, *inertia;
   double *vx, *vy, *om, *fx, *fy, *tq;
   const Group* grp;
+  double *dx, *dy;  // displacements since the last build, relative to the affine flow
 };
+
+// The first half of the next step for one particle: half-kick with its force, drift, and the
+// tracked displacement (relative to the affine flow rate·(y − y_ref), so that a steady shear
+// does not force rebuilds). `box` has the Lees–Edwards shift of the new time. Returns the
+// squared tracked displacement. The same operations whether called from the separate loop or
+// fused into the force pass (results of run(n) and n × step() are the same bit for bit).
+struct Drift {
+  Box box;
+  double dt, hdt, flow, y_ref, wall_v;
+};
+inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
+  double* const x = k.x;
+  double* const y = k.y;
+  double* const vx = k.vx;
+  double* const vy = k.vy;
+  double* const om = k.om;
+  double* const dx = k.dx;
+  double* const dy = k.dy;
+  const double dt = d.dt, hdt = d.hdt;
+  const Box& box = d.box;
+  if (k.grp[i] == Group::free) {
+    const double im = 1.0 / k.mass[i];
+    vx[i] += k.fx[i] * im * hdt;
+    vy[i] += k.fy[i] * im * hdt;
+    om[i] += k.tq[i] / k.inertia[i] * hdt;
+    const double sx = vx[i] * dt;
+    const double sy = vy[i] * dt;
+    double xn = x[i] + sx;
+    double yn = y[i] + sy;
+    dx[i] += sx - d.flow * (y[i] - d.y_ref) * dt;
+    dy[i] += sy;
+    if (box.periodic_y) {
+      const double jump = box.rate * box.ly;
+      if (yn >= box.ly) {
+        yn -= box.ly;
+        xn -= box.shift;
+        vx[i] -= jump;
+      } else if (yn < 0.0) {
+        yn += box.ly;
+        xn += box.shift;
+        vx[i] += jump;
+      }
+      if (yn >= box.ly) yn = 0.0;
+    }
+    x[i] = wrap(xn, box.lx);
+    y[i] = yn;
+  } else if (k.grp[i] == Group::wall) {
+    vx[i] = d.wall_v;
+    vy[i] = 0.0;
+    om[i] = 0.0;
+    dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
+    x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
+  }
+  return dx[i] * dx[i] + dy[i] * dy[i];
+}
 
 // The sum over particle i's pairs in increasing pair order (fixed: independent of threads),
 // fused with the second half-kick of velocity Verlet.
@@ -258,8 +315,11 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
 // (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
 // computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
 // more than the mispredicted contact/sliding branches save.)
+// With `drift` (run(n) between its first and last step), each summed particle also gets the
+// first half of the next step (kick_drift) at once: no later pair of this pass reads it, and a
+// particle another thread reads is a waiting one. The largest squared displacement goes to max2.
 void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>& waiting) {
+                std::vector<std::ptrdiff_t>& waiting, const Drift* drift, double& max2) {
   const std::uint32_t* const first = k.first;
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const off = k.off;
@@ -329,6 +389,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
         waiting.push_back(i);
       } else {
         gather_kick(k, i);
+        if (drift) max2 = std::max(max2, kick_drift(k, *drift, i));
       }
     }
   }
@@ -336,61 +397,105 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
 
 }  // namespace
 
+namespace {
+
+ForcePass make_pass(const SimulationSettings& settings, const Box& box, PairList& pairs,
+                    const std::vector<std::uint32_t>& rows, Particles& p, std::vector<double>& disp_x,
+                    std::vector<double>& disp_y, bool update_history, bool kick) {
+  const ContactParameters& c = settings.contact;
+  return ForcePass{NormalSpringDashpot{c.k_n, c.eta_n, c.clip_attractive},
+                   TangentialCundallStrack{c.k_t, c.eta_t, c.mu},
+                   settings.dt,
+                   0.5 * settings.dt,
+                   update_history,
+                   kick,
+                   box,
+                   pairs.first.data(),
+                   pairs.second.data(),
+                   pairs.offsets.data(),
+                   pairs.incident.data(),
+                   rows.data(),
+                   pairs.xi.data(),
+                   pairs.fx.data(),
+                   pairs.fy.data(),
+                   pairs.ft.data(),
+                   pairs.state.data(),
+                   p.x.data(),
+                   p.y.data(),
+                   p.radius.data(),
+                   p.mass.data(),
+                   p.inertia.data(),
+                   p.vx.data(),
+                   p.vy.data(),
+                   p.omega.data(),
+                   p.fx.data(),
+                   p.fy.data(),
+                   p.torque.data(),
+                   p.group.data(),
+                   disp_x.data(),
+                   disp_y.data()};
+}
+
+// Thread `part` of `team` owns the particles [split(part), split(part + 1)): equal pair counts.
+std::ptrdiff_t split_at(const std::uint32_t* rows, std::ptrdiff_t n, int part, int team) {
+  if (part <= 0) return 0;
+  if (part >= team) return n;
+  const std::uint32_t m = rows[n];
+  const std::uint64_t target = static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(team);
+  return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
+}
+
+// The Lees–Edwards shift one step later.
+double next_shift(const Box& b, double dt) {
+  const double ds = b.rate * b.ly * dt;
+  return (b.periodic_y && ds != 0.0) ? wrap(b.shift + ds, b.lx) : b.shift;
+}
+
+// A thread's list of particles summed after the barrier, moved out of its shared slot so that
+// the pushes touch no memory shared with the other threads (the slots' headers share a line).
+class WaitingList {
+ public:
+  explicit WaitingList(std::vector<std::ptrdiff_t>& slot) : slot_(slot) { list_.swap(slot_); list_.clear(); }
+  ~WaitingList() { list_.swap(slot_); }
+  WaitingList(const WaitingList&) = delete;
+  WaitingList& operator=(const WaitingList&) = delete;
+  std::vector<std::ptrdiff_t>& get() { return list_; }
+
+ private:
+  std::vector<std::ptrdiff_t>& slot_;
+  std::vector<std::ptrdiff_t> list_;
+};
+
+struct alignas(64) PaddedDouble {
+  double value = 0.0;
+};
+
+}  // namespace
+
+int Simulation::team_size() const {
+  return std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(p_.size())));
+}
+
 void Simulation::evaluate_forces(bool update_history, bool kick) {
-  const ContactParameters& c = settings_.contact;
-  ForcePass k{NormalSpringDashpot{c.k_n, c.eta_n, c.clip_attractive},
-              TangentialCundallStrack{c.k_t, c.eta_t, c.mu},
-              settings_.dt,
-              0.5 * settings_.dt,
-              update_history,
-              kick,
-              box_,
-              pairs_.first.data(),
-              pairs_.second.data(),
-              pairs_.offsets.data(),
-              pairs_.incident.data(),
-              rows_.data(),
-              pairs_.xi.data(),
-              pairs_.fx.data(),
-              pairs_.fy.data(),
-              pairs_.ft.data(),
-              pairs_.state.data(),
-              p_.x.data(),
-              p_.y.data(),
-              p_.radius.data(),
-              p_.mass.data(),
-              p_.inertia.data(),
-              p_.vx.data(),
-              p_.vy.data(),
-              p_.omega.data(),
-              p_.fx.data(),
-              p_.fy.data(),
-              p_.torque.data(),
-              p_.group.data()};
+  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, update_history, kick);
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const std::uint32_t m = rows_[static_cast<std::size_t>(n)];
   const std::uint32_t* rows = rows_.data();
-  const int nt = std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(n)));
+  const int nt = team_size();
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
   // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
   if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
-#pragma omp parallel num_threads(nt) firstprivate(k)
+#pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
 #ifdef _OPENMP
     t = omp_get_thread_num();
     team = omp_get_num_threads();
 #endif
-    std::vector<std::ptrdiff_t>& waiting = waiting_[static_cast<std::size_t>(t)];
-    waiting.clear();
-    const auto split = [&](int part) -> std::ptrdiff_t {
-      if (part <= 0) return 0;
-      if (part >= team) return n;
-      const std::uint64_t target = static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(team);
-      return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
-    };
-    const std::ptrdiff_t lo = split(t), hi = split(t + 1);
-    force_pass(k, lo, hi, rows[lo], waiting);
+    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
+    std::vector<std::ptrdiff_t>& waiting = list.get();
+    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    double unused = 0.0;
+    force_pass(k, lo, hi, rows[lo], waiting, nullptr, unused);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
@@ -408,80 +513,28 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
 void Simulation::integrate_first_half() {
   const double dt = settings_.dt;
   const double hdt = 0.5 * dt;
-  const double ds = box_.rate * box_.ly * dt;
-  if (box_.periodic_y && ds != 0.0) {
-    box_.shift = wrap(box_.shift + ds, box_.lx);
-  }
+  box_.shift = next_shift(box_, dt);
   double wall_v = 0.0;
   if (wall_.enabled) {
     wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
     wall_.displacement += wall_.velocity * dt;
     wall_v = wall_.velocity;
   }
-  const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  double* x = p_.x.data();
-  double* y = p_.y.data();
-  double* vx = p_.vx.data();
-  double* vy = p_.vy.data();
-  double* om = p_.omega.data();
-  const double* fx = p_.fx.data();
-  const double* fy = p_.fy.data();
-  const double* tq = p_.torque.data();
-  const double* mass = p_.mass.data();
-  const double* inertia = p_.inertia.data();
-  const Group* grp = p_.group.data();
-  double* dx = disp_x_.data();
-  double* dy = disp_y_.data();
-  const Box box = box_;
-  const double jump = box.rate * box.ly;
-  // displacements are tracked relative to the affine flow (rate·(y − y_ref)) so that a steady
-  // shear does not force rebuilds; the affine part of a pair's relative motion is bounded by
-  // |rate|·(reach of a listed pair) per unit time and accumulated separately.
-  double flow = box.rate, y_ref = 0.0;
-  if (!box.periodic_y) {
-    flow = wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0;
-    y_ref = wall_bottom_;
+  // the affine part of a pair's relative motion is bounded by |flow|·(reach of a listed pair)
+  // per unit time and accumulated separately
+  Drift d{box_, dt, hdt, box_.rate, 0.0, wall_v};
+  if (!box_.periodic_y) {
+    d.flow = wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0;
+    d.y_ref = wall_bottom_;
   }
-  affine_since_build_ += std::fabs(flow) * pair_reach_ * dt;
+  affine_since_build_ += std::fabs(d.flow) * pair_reach_ * dt;
+  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
   double max2 = 0.0;
-  const int nt = thread_count(settings_.threads);
+  const int nt = team_size();
   (void)nt;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (grp[i] == Group::free) {
-      const double im = 1.0 / mass[i];
-      vx[i] += fx[i] * im * hdt;
-      vy[i] += fy[i] * im * hdt;
-      om[i] += tq[i] / inertia[i] * hdt;
-      const double sx = vx[i] * dt;
-      const double sy = vy[i] * dt;
-      double xn = x[i] + sx;
-      double yn = y[i] + sy;
-      dx[i] += sx - flow * (y[i] - y_ref) * dt;
-      dy[i] += sy;
-      if (box.periodic_y) {
-        if (yn >= box.ly) {
-          yn -= box.ly;
-          xn -= box.shift;
-          vx[i] -= jump;
-        } else if (yn < 0.0) {
-          yn += box.ly;
-          xn += box.shift;
-          vx[i] += jump;
-        }
-        if (yn >= box.ly) yn = 0.0;
-      }
-      x[i] = wrap(xn, box.lx);
-      y[i] = yn;
-    } else if (grp[i] == Group::wall) {
-      vx[i] = wall_v;
-      vy[i] = 0.0;
-      om[i] = 0.0;
-      dx[i] += (wall_v - flow * (y[i] - y_ref)) * dt;
-      x[i] = wrap(x[i] + wall_v * dt, box.lx);
-    }
-    max2 = std::max(max2, dx[i] * dx[i] + dy[i] * dy[i]);
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift(k, d, i));
   max_disp_ = std::sqrt(max2);
   time_ += dt;
   if (box_.periodic_y) strain_ += box_.rate * dt;
@@ -503,9 +556,13 @@ bool Simulation::needs_rebuild() const {
   return 2.0 * max_disp_ + affine_since_build_ >= settings_.skin;
 }
 
+bool Simulation::sort_due(std::uint64_t step) const {
+  return settings_.sort_every > 0 && step % settings_.sort_every == 0;
+}
+
 void Simulation::step() {
   integrate_first_half();
-  const bool sort = settings_.sort_every > 0 && (steps_ + 1) % settings_.sort_every == 0;
+  const bool sort = sort_due(steps_ + 1);
   if (sort) (void)sort_particles();
   if (sort || needs_rebuild()) rebuild_neighbors();
   evaluate_forces(true, true);
@@ -514,7 +571,101 @@ void Simulation::step() {
 }
 
 void Simulation::run(std::uint64_t n_steps) {
-  for (std::uint64_t s = 0; s < n_steps; ++s) step();
+  if (n_steps == 0) return;
+  if (wall_.enabled) {  // the wall's kick needs the summed wall force between the passes
+    for (std::uint64_t s = 0; s < n_steps; ++s) step();
+    return;
+  }
+  integrate_first_half();
+  std::uint64_t left = n_steps;
+  while (left > 0) {
+    const bool sort = sort_due(steps_ + 1);
+    if (sort) (void)sort_particles();
+    if (sort || needs_rebuild()) rebuild_neighbors();
+    left -= run_segment(left);
+  }
+}
+
+std::uint64_t Simulation::run_segment(std::uint64_t left) {
+  // Steps of one team of threads without a rebuild: per step the force pass (pairs, sums and the
+  // second half-kick, fused with the first half of the next step: one sweep over the particles),
+  // a barrier, the particles waiting for another thread's pairs, a barrier that also reduces the
+  // largest displacement for the rebuild decision (taken alike by every thread). Returns the
+  // steps done: until the last step of run() (whose pass does not drift) or a rebuild or sort is
+  // due (the next step's first half is then done).
+  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
+  const std::uint32_t* rows = rows_.data();
+  const int nt = team_size();
+  const double dt = settings_.dt;
+  const double flow = box_.periodic_y ? box_.rate : (wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0);
+  const double y_ref = box_.periodic_y ? 0.0 : wall_bottom_;
+  const double affine_step = std::fabs(flow) * pair_reach_ * dt;
+  const double skin = settings_.skin;
+  const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
+  if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
+  std::vector<PaddedDouble> max_of(static_cast<std::size_t>(nt));
+  std::uint64_t done = 0;
+  double shift = box_.shift, max2 = 0.0;
+#pragma omp parallel num_threads(nt)
+  {
+    int t = 0, team = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    team = omp_get_num_threads();
+#endif
+    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
+    std::vector<std::ptrdiff_t>& waiting = list.get();
+    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    ForcePass pass = k;
+    Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
+    double affine = affine_since_build_;
+    std::uint64_t steps = 0;
+    double reduced = 0.0;
+    for (;;) {
+      const bool last = steps + 1 == left;
+      d.box.shift = next_shift(pass.box, dt);
+      double mine = 0.0;
+      waiting.clear();
+      force_pass(pass, lo, hi, rows[lo], waiting, last ? nullptr : &d, mine);
+      if (team > 1) {
+#pragma omp barrier
+      }
+      for (const std::ptrdiff_t i : waiting) {
+        gather_kick(pass, i);
+        if (!last) mine = std::max(mine, kick_drift(pass, d, i));
+      }
+      ++steps;
+      if (last) break;
+      max_of[static_cast<std::size_t>(t)].value = mine;
+      if (team > 1) {
+#pragma omp barrier
+      }
+      reduced = 0.0;
+      for (const PaddedDouble& v : max_of) reduced = std::max(reduced, v.value);
+      pass.box.shift = d.box.shift;
+      affine += affine_step;
+      if (sort_due(first_step + steps) || 2.0 * std::sqrt(reduced) + affine >= skin) break;
+    }
+    if (t == 0) {
+      done = steps;
+      max2 = reduced;
+      shift = pass.box.shift;
+    }
+  }  // omp parallel
+  // the clock, in the order step() advances it
+  const bool drifted = done < left;
+  for (std::uint64_t s = 0; s < done; ++s) {
+    if (s + 1 == done && !drifted) break;
+    affine_since_build_ += affine_step;
+    time_ += dt;
+    if (box_.periodic_y) strain_ += box_.rate * dt;
+  }
+  box_.shift = shift;
+  if (drifted || done > 1) max_disp_ = std::sqrt(max2);
+  steps_ += done;
+  wall_force_ = 0.0;
+  return done;
 }
 
 Measurement Simulation::measure() const {

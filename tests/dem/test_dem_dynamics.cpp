@@ -137,6 +137,44 @@ TEST(DemDynamics, ResultsIndependentOfThreadCount) {
   EXPECT_EQ(one.measure().sigma_xy, two.measure().sigma_xy);
 }
 
+TEST(DemDynamics, RunOfManyStepsEqualsSingleStepsBitForBit) {
+  // run(n) fuses each step's kick and drift into the previous force pass and keeps one team of
+  // threads between rebuilds; step() does not. Across rebuilds (γ̇ = 0.2: every ~10 steps) and
+  // re-sorts (every 40), on one and two threads, and with run() split at odd places.
+  const auto pk = packing(1000, 0.8, 17);
+  for (int threads : {1, 2}) {
+    auto fused = sheared(pk, 0.2, threads, 2.0, 40);
+    auto single = sheared(pk, 0.2, threads, 2.0, 40);
+    fused.run(1);
+    fused.run(97);
+    fused.run(102);
+    for (int k = 0; k < 200; ++k) single.step();
+    EXPECT_GT(fused.neighbor_builds(), 20u);
+    EXPECT_EQ(fused.neighbor_builds(), single.neighbor_builds());
+    EXPECT_EQ(fused.sorts(), single.sorts());
+    EXPECT_EQ(fused.time(), single.time());
+    EXPECT_EQ(fused.strain(), single.strain());
+    EXPECT_EQ(fused.box().shift, single.box().shift);
+    for (std::size_t i = 0; i < pk.particles.size(); ++i) {
+      ASSERT_EQ(fused.particles().x[i], single.particles().x[i]) << threads;
+      ASSERT_EQ(fused.particles().y[i], single.particles().y[i]) << threads;
+      ASSERT_EQ(fused.particles().vx[i], single.particles().vx[i]) << threads;
+      ASSERT_EQ(fused.particles().omega[i], single.particles().omega[i]) << threads;
+      ASSERT_EQ(fused.particles().fx[i], single.particles().fx[i]) << threads;
+    }
+    EXPECT_EQ(fused.pairs().xi, single.pairs().xi);
+    EXPECT_EQ(fused.pairs().fx, single.pairs().fx);
+    // the rebuild decision that follows depends on the tracked displacements
+    const Snapshot a = fused.snapshot(), b = single.snapshot();
+    EXPECT_EQ(a.disp_x, b.disp_x);
+    EXPECT_EQ(a.shift_since_build, b.shift_since_build);
+    fused.run(30);
+    for (int k = 0; k < 30; ++k) single.step();
+    EXPECT_EQ(fused.neighbor_builds(), single.neighbor_builds());
+    EXPECT_EQ(fused.measure().sigma_xy, single.measure().sigma_xy);
+  }
+}
+
 namespace {
 
 // A packing in scrambled order with unique masses (identity of a particle after re-sorts).

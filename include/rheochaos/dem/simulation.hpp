@@ -1,12 +1,15 @@
 #pragma once
 // Frictional-disk DEM: velocity-Verlet (translation and rotation, LAMMPS nve/sphere ordering:
 // the contact forces see the half-step velocities) with Lees–Edwards simple shear or a rigid top
-// wall driven by a shear force. Per step: one loop over the particles (kick and drift), then one
+// wall driven by a shear force. A step: one loop over the particles (kick and drift), then one
 // pass over the particles in blocks that evaluates the pairs (i, j > i) of a block and then sums
 // each particle's pairs in a fixed order, fused with the second half-kick (threads own
 // contiguous ranges of particles; one barrier for the particles whose pairs another thread
-// evaluated) — results are bit-identical for any number of threads and a restored snapshot
-// continues bit-for-bit. The particles are re-sorted in cell order every sort_every steps.
+// evaluated). run(n) (without a wall drive) keeps one team of threads between rebuilds and fuses
+// the next step's kick and drift into the pass: one sweep and two barriers per step; it gives
+// the same result as n × step() bit for bit. Results are bit-identical for any number of threads
+// and a restored snapshot continues bit-for-bit. The particles are re-sorted in cell order every
+// sort_every steps.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -128,6 +131,9 @@ class Simulation {
   void integrate_first_half();
   void integrate_second_half();
   [[nodiscard]] bool needs_rebuild() const;
+  [[nodiscard]] bool sort_due(std::uint64_t step) const;  // is step number `step` a sorting step
+  [[nodiscard]] int team_size() const;                     // threads of the parallel loops
+  std::uint64_t run_segment(std::uint64_t left);
   void set_wall_geometry_from_state();
   void index_rows();
 

@@ -58,13 +58,18 @@ struct Segment {
     for (auto* o : observers) o->on_sample(sim, state.samples.back());
   }
 
-  void report_fields(std::uint64_t k) {
+  [[nodiscard]] bool fields_due(std::uint64_t k) const {
     const double every = output.fields_every;
-    if (!fields || every <= 0.0) return;
+    if (!fields || every <= 0.0) return false;
     const double now = static_cast<double>(k) * clock_per_step;
-    if (now < static_cast<double>(state.next_field) * every - 1e-9 * every) return;
+    return now >= static_cast<double>(state.next_field) * every - 1e-9 * every;
+  }
+
+  void report_fields(std::uint64_t k) {
+    if (!fields_due(k)) return;
+    const double now = static_cast<double>(k) * clock_per_step;
     for (auto* o : observers) o->on_fields(sim, now);
-    state.next_field = static_cast<std::uint64_t>(std::floor(now / every + 1e-9)) + 1;
+    state.next_field = static_cast<std::uint64_t>(std::floor(now / output.fields_every + 1e-9)) + 1;
   }
 
   // The start of a fresh segment: the step-0 sample and fields.
@@ -78,25 +83,64 @@ struct Segment {
   // take_sample(k) measures after step k on sampling steps. Stopped if the stop flag is seen.
   template <class BeforeStep, class TakeSample>
   RunStatus advance(BeforeStep&& before_step, TakeSample&& take) {
-    const std::uint64_t report = std::max<std::uint64_t>(1, total / 200);
-    const std::uint64_t checkpoint_steps =
-        output.checkpoint_every > 0.0
-            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(output.checkpoint_every / clock_per_step)))
-            : 0;
+    const Schedule when = schedule();
     for (std::uint64_t k = state.step + 1; k <= total; ++k) {
       if (stop_requested()) return RunStatus::stopped;
       before_step(k);
       sim.step();
-      state.step = k;
-      if (k % output.sample_every == 0) record_sample(k, take);
-      report_fields(k);
-      if (k % report == 0) {
-        const double fraction = progress.offset + progress.scale * static_cast<double>(k) / static_cast<double>(total);
-        for (auto* o : observers) o->on_progress(fraction);
-      }
-      if (checkpoint_steps > 0 && k % checkpoint_steps == 0 && k < total) offer_checkpoint();
+      after_step(k, when, take);
     }
     return RunStatus::completed;
+  }
+
+  // The same without a per-step drive: the steps between two events (sample, fields, progress,
+  // checkpoint, end) go to Simulation::run in one call (which keeps its threads and fuses the
+  // steps; bit for bit the same as single steps). The stop flag is polled before each such run.
+  template <class TakeSample>
+  RunStatus advance(TakeSample&& take) {
+    const Schedule when = schedule();
+    for (std::uint64_t k = state.step + 1; k <= total; ++k) {
+      if (stop_requested()) return RunStatus::stopped;
+      std::uint64_t last = k;
+      while (last < total && !event_after(last, when)) ++last;
+      sim.run(last - k + 1);
+      k = last;
+      after_step(k, when, take);
+    }
+    return RunStatus::completed;
+  }
+
+ private:
+  struct Schedule {
+    std::uint64_t report = 1;            // progress every `report` steps
+    std::uint64_t checkpoint_steps = 0;  // 0: no periodic checkpoints
+  };
+
+  [[nodiscard]] Schedule schedule() const {
+    Schedule w;
+    w.report = std::max<std::uint64_t>(1, total / 200);
+    w.checkpoint_steps =
+        output.checkpoint_every > 0.0
+            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(output.checkpoint_every / clock_per_step)))
+            : 0;
+    return w;
+  }
+
+  [[nodiscard]] bool event_after(std::uint64_t k, const Schedule& w) const {
+    return k >= total || k % output.sample_every == 0 || fields_due(k) || k % w.report == 0 ||
+           (w.checkpoint_steps > 0 && k % w.checkpoint_steps == 0);
+  }
+
+  template <class TakeSample>
+  void after_step(std::uint64_t k, const Schedule& w, TakeSample& take) {
+    state.step = k;
+    if (k % output.sample_every == 0) record_sample(k, take);
+    report_fields(k);
+    if (k % w.report == 0) {
+      const double fraction = progress.offset + progress.scale * static_cast<double>(k) / static_cast<double>(total);
+      for (auto* o : observers) o->on_progress(fraction);
+    }
+    if (w.checkpoint_steps > 0 && k % w.checkpoint_steps == 0 && k < total) offer_checkpoint();
   }
 };
 

@@ -39,7 +39,7 @@ RunStatus shear_segment(Simulation& sim, const ShearProtocol& p, Segment& g, Ste
   }
   const auto started = std::chrono::steady_clock::now();
   const std::uint64_t first = g.state.step;
-  const RunStatus status = g.advance([](std::uint64_t) {}, take);
+  const RunStatus status = g.advance(take);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result = average_samples(samples_from(g.state, transient + 1), p.blocks);
   if (result.samples > 0) {  // the rate is imposed: exact, whatever the number of blocks

@@ -40,7 +40,7 @@ RunStatus feedback_segment(Simulation& sim, const FeedbackProtocol& p, bool set_
     g.begin(take);
   }
   const auto started = std::chrono::steady_clock::now();
-  const RunStatus status = g.advance([](std::uint64_t) {}, take);
+  const RunStatus status = g.advance(take);
   result = average_samples(samples_from(g.state, (g.total + 1) / 2), p.blocks);
   result.steps = g.total;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

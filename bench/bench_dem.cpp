@@ -164,7 +164,8 @@ long rss_kb() {
 // Resets the process's peak resident set size (VmHWM) to the current one (Linux ≥ 4.0).
 void reset_peak_rss() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
-// Memory: an N = 10^5 packing prepared and sheared for 20 steps. VmHWM is a process-wide high-water
+// Memory: an N = 10^5 packing prepared and sheared for 20 steps, re-sorted at step 10 (the sort's
+// renumbered pair list is a transient the peak must include). VmHWM is a process-wide high-water
 // mark, so after other benchmarks in the same process it would report their peak (68.6 MB after
 // BM_DemShear/100000 in one run, against 45 MB alone): it is reset first, and the resident size
 // at the start (other benchmarks' cached packings, freed heap) is reported with it.
@@ -178,9 +179,11 @@ void BM_DemMemory100k(benchmark::State& state) {
     ps.seed = 1;
     const dem::Packing pk = dem::prepare_packing(ps);
     dem::SimulationSettings s;
+    s.sort_every = 10;
     dem::Simulation sim(pk.particles, pk.box, s);
     sim.set_shear_rate(0.01, true);
     sim.run(20);
+    state.counters["pairs"] = static_cast<double>(sim.pairs().size());
   }
   state.counters["peak_rss_MB"] = static_cast<double>(peak_rss_kb()) / 1024.0;
   state.counters["rss_at_start_MB"] = static_cast<double>(start_kb) / 1024.0;

@@ -230,11 +230,14 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
       for (const std::uint32_t j : mine) out.push_back(make_key(static_cast<std::uint32_t>(i), j));
     }
   }
-  std::vector<Key> keys;
   std::size_t total = 0;
   for (const auto& b : buffers) total += b.size();
+  std::vector<Key> keys = std::move(buffers[0]);
   keys.reserve(total);
-  for (const auto& b : buffers) keys.insert(keys.end(), b.begin(), b.end());
+  for (std::size_t t = 1; t < buffers.size(); ++t) {
+    keys.insert(keys.end(), buffers[t].begin(), buffers[t].end());
+    buffers[t] = {};
+  }
   install(keys, n, pairs);
 }
 
@@ -264,29 +267,35 @@ void renumber_pairs(PairList& pairs, const std::vector<std::uint32_t>& where) {
     idx[q] = static_cast<std::uint32_t>(q);
   }
   std::sort(idx.begin(), idx.end(), [&](std::uint32_t u, std::uint32_t v) { return keys[u] < keys[v]; });
-  PairList out;
-  out.first.resize(m);
-  out.second.resize(m);
-  out.xi.resize(m);
-  out.state.resize(m);
-  out.fx.resize(m);
-  out.fy.resize(m);
-  out.ft.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t q = idx[k];
-    out.first[k] = static_cast<std::uint32_t>(keys[q] >> 32);
-    out.second[k] = static_cast<std::uint32_t>(keys[q] & 0xffffffffu);
-    // ξ, the state and the tangential force are symmetric in the two disks (v_t does not change
-    // sign when i and j swap); the force on `first` does
-    const bool swapped = where[pairs.first[q]] != out.first[k];
-    out.xi[k] = pairs.xi[q];
-    out.state[k] = pairs.state[q];
-    out.fx[k] = swapped ? -pairs.fx[q] : pairs.fx[q];
-    out.fy[k] = swapped ? -pairs.fy[q] : pairs.fy[q];
-    out.ft[k] = pairs.ft[q];
+  // the arrays permuted one at a time through one scratch array (no second pair list held)
+  std::vector<double> scratch(m);
+  const auto permute = [&](std::vector<double>& v, bool odd) {
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t q = idx[k];
+      // the force on `first` changes sign where the two swap
+      const bool swapped = odd && where[pairs.first[q]] > where[pairs.second[q]];
+      scratch[k] = swapped ? -v[q] : v[q];
+    }
+    v.swap(scratch);
+  };
+  // ξ, the state and the tangential force are symmetric in the two disks (v_t does not change
+  // sign when i and j swap); the force on `first` is odd
+  permute(pairs.fx, true);
+  permute(pairs.fy, true);
+  permute(pairs.ft, false);
+  permute(pairs.xi, false);
+  scratch = {};
+  {
+    std::vector<std::uint8_t> state(m);
+    for (std::size_t k = 0; k < m; ++k) state[k] = pairs.state[idx[k]];
+    pairs.state.swap(state);
   }
-  index_incidence(where.size(), out);
-  pairs = std::move(out);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Key key = keys[idx[k]];
+    pairs.first[k] = static_cast<std::uint32_t>(key >> 32);
+    pairs.second[k] = static_cast<std::uint32_t>(key & 0xffffffffu);
+  }
+  index_incidence(where.size(), pairs);
 }
 
 }  // namespace rheochaos::dem

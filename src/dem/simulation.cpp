@@ -352,11 +352,15 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const double r2 = g.dx * g.dx + g.dy * g.dy;
       const double rs = rad[i] + rad[j];
       if (r2 >= rs * rs) {
-        if (update_history) xi[q] = 0.0;
-        state[q] = 0;
-        pfx[q] = 0.0;
-        pfy[q] = 0.0;
-        pft[q] = 0.0;
+        // apart: zero force and history; a pair apart at the last pass is already all zero (its
+        // cache lines stay clean: no write-back for the ~40 % of listed pairs not in contact)
+        if (state[q] != 0 || xi[q] != 0.0) {
+          if (update_history) xi[q] = 0.0;
+          state[q] = 0;
+          pfx[q] = 0.0;
+          pfy[q] = 0.0;
+          pft[q] = 0.0;
+        }
         continue;
       }
       const double r = std::sqrt(r2);

@@ -119,6 +119,7 @@ std::vector<std::uint32_t> Simulation::sort_particles() {
   std::vector<std::uint32_t> order = cell_order(p_, box_, settings_.skin);
   if (order.empty()) return order;
   p_.permute(order);
+  bodies_valid_ = false;
   std::vector<double> scratch(order.size());
   for (auto* v : {&disp_x_, &disp_y_}) {
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = (*v)[order[k]];
@@ -139,6 +140,7 @@ void Simulation::set_shear_rate(double rate, bool adjust_velocities, bool recomp
     for (std::size_t i = 0; i < p_.size(); ++i) {
       if (p_.group[i] == Group::free) p_.vx[i] += (rate - box_.rate) * p_.y[i];
     }
+    bodies_valid_ = false;
   }
   box_.rate = rate;
   if (recompute_forces) compute_forces();  // the images' velocity jump enters the dashpots
@@ -156,6 +158,7 @@ void Simulation::impose_shear_profile() {
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.group[i] == Group::free) p_.vx[i] += box_.rate * p_.y[i] - mean;
   }
+  bodies_valid_ = false;
 }
 
 void Simulation::set_wall_drive(const WallDrive& wall) {
@@ -220,6 +223,7 @@ struct ForcePass {
   double *vx, *vy, *om, *fx, *fy, *tq;
   const Group* grp;
   double *dx, *dy;  // displacements since the last build, relative to the affine flow
+  BodyCache* body;  // the pair loop's copy of the disks (nullptr: not kept current)
 };
 
 // The first half of the next step for one particle: half-kick with its force, drift, and the
@@ -273,6 +277,14 @@ inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
     om[i] = 0.0;
     dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
     x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
+  }
+  if (k.body != nullptr) {
+    BodyCache& b = k.body[i];
+    b.x = x[i];
+    b.y = y[i];
+    b.vx = vx[i];
+    b.vy = vy[i];
+    b.omega = om[i];
   }
   return dx[i] * dx[i] + dy[i] * dy[i];
 }
@@ -330,14 +342,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
   double* const pfy = k.pfy;
   double* const pft = k.pft;
   std::uint8_t* const state = k.state;
-  const double* const x = k.x;
-  const double* const y = k.y;
-  const double* const rad = k.rad;
-  const double* const mass = k.mass;
-  const double* const vx = k.vx;
-  const double* const vy = k.vy;
-  const double* const om = k.om;
-  const Group* const grp = k.grp;
+  const BodyCache* const body = k.body;
   const Box box = k.box;
   const double dt = k.dt;
   const bool update_history = k.update_history;
@@ -346,11 +351,11 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
     const std::uint32_t q1 = rows[b1];
     for (std::uint32_t q = rows[b0]; q < q1; ++q) {
-      const std::uint32_t i = first[q];
-      const std::uint32_t j = second[q];
-      const PairGeometry g = minimum_image(box, x[i], y[i], x[j], y[j]);
+      const BodyCache& bi = body[first[q]];
+      const BodyCache& bj = body[second[q]];
+      const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
       const double r2 = g.dx * g.dx + g.dy * g.dy;
-      const double rs = rad[i] + rad[j];
+      const double rs = bi.radius + bj.radius;
       if (r2 >= rs * rs) {
         // apart: zero force and history; a pair apart at the last pass is already all zero (its
         // cache lines stay clean: no write-back for the ~40 % of listed pairs not in contact)
@@ -368,15 +373,15 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const double nx = g.dx * inv_r;
       const double ny = g.dy * inv_r;
       const double overlap = rs - r;
-      const double dvx = vx[i] - vx[j] + g.dvx;
-      const double dvy = vy[i] - vy[j];
+      const double dvx = bi.vx - bj.vx + g.dvx;
+      const double dvy = bi.vy - bj.vy;
       const double vn = dvx * nx + dvy * ny;
-      const double vt = -dvx * ny + dvy * nx - (rad[i] * om[i] + rad[j] * om[j]);
+      const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
       double meff;
-      if (grp[i] == Group::free && grp[j] == Group::free) {
-        meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      if (bi.group == Group::free && bj.group == Group::free) {
+        meff = bi.mass * bj.mass / (bi.mass + bj.mass);
       } else {
-        meff = (grp[i] == Group::free) ? mass[i] : mass[j];
+        meff = (bi.group == Group::free) ? bi.mass : bj.mass;
       }
       const double fn = k.normal.force(overlap, vn, meff);
       bool sliding = false;
@@ -437,7 +442,8 @@ ForcePass make_pass(const SimulationSettings& settings, const Box& box, PairList
                    p.torque.data(),
                    p.group.data(),
                    disp_x.data(),
-                   disp_y.data()};
+                   disp_y.data(),
+                   nullptr};
 }
 
 // Thread `part` of `team` owns the particles [split(part), split(part + 1)): equal pair counts.
@@ -480,8 +486,19 @@ int Simulation::team_size() const {
   return std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(p_.size())));
 }
 
+void Simulation::refresh_bodies() {
+  const std::size_t n = p_.size();
+  bodies_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bodies_[i] = BodyCache{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], p_.omega[i], p_.radius[i], p_.mass[i], p_.group[i]};
+  }
+  bodies_valid_ = true;
+}
+
 void Simulation::evaluate_forces(bool update_history, bool kick) {
-  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, update_history, kick);
+  if (!bodies_valid_) refresh_bodies();
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, update_history, kick);
+  k.body = bodies_.data();
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
   const std::uint32_t* rows = rows_.data();
   const int nt = team_size();
@@ -532,7 +549,8 @@ void Simulation::integrate_first_half() {
     d.y_ref = wall_bottom_;
   }
   affine_since_build_ += std::fabs(d.flow) * pair_reach_ * dt;
-  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  if (bodies_valid_) k.body = bodies_.data();
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
   double max2 = 0.0;
   const int nt = team_size();
@@ -550,7 +568,10 @@ void Simulation::integrate_second_half() {
   const double hdt = 0.5 * settings_.dt;
   wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.group[i] == Group::wall) p_.vx[i] = wall_.velocity;
+    if (p_.group[i] == Group::wall) {
+      p_.vx[i] = wall_.velocity;
+      if (bodies_valid_) bodies_[i].vx = wall_.velocity;
+    }
   }
 }
 
@@ -597,7 +618,9 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   // largest displacement for the rebuild decision (taken alike by every thread). Returns the
   // steps done: until the last step of run() (whose pass does not drift) or a rebuild or sort is
   // due (the next step's first half is then done).
-  const ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  if (!bodies_valid_) refresh_bodies();
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  k.body = bodies_.data();
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
   const std::uint32_t* rows = rows_.data();
   const int nt = team_size();
@@ -765,6 +788,7 @@ void Simulation::restore(const Snapshot& s) {
     throw std::invalid_argument("inconsistent snapshot");
   }
   p_ = s.particles;
+  bodies_valid_ = false;
   box_ = s.box;
   pairs_ = s.pairs;
   index_rows();

@@ -76,6 +76,13 @@ struct Snapshot {
   WallDrive wall;
 };
 
+// The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
+// eight arrays): a copy of Particles kept current by the simulation (internal).
+struct alignas(64) BodyCache {
+  double x, y, vx, vy, omega, radius, mass;
+  Group group;
+};
+
 class Simulation {
  public:
   // Validates the settings and the box (disks smaller than the box, dt vs contact time), builds
@@ -117,7 +124,10 @@ class Simulation {
   // history (tests, after editing state).
   void compute_forces();
   // Direct access for tests and protocols that edit the state (call compute_forces after).
-  Particles& mutable_particles() { return p_; }
+  Particles& mutable_particles() {
+    bodies_valid_ = false;
+    return p_;
+  }
   void rebuild_neighbors();
   // Sorts the particles in cell order now (as at a sorting step) and returns the permutation
   // (new index k holds the particle that had index order[k]); empty if nothing was sorted
@@ -136,6 +146,7 @@ class Simulation {
   std::uint64_t run_segment(std::uint64_t left);
   void set_wall_geometry_from_state();
   void index_rows();
+  void refresh_bodies();
 
   Particles p_;
   Box box_;
@@ -156,6 +167,8 @@ class Simulation {
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
   std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
+  std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
+  bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

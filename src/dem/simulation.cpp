@@ -331,7 +331,7 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
 // first half of the next step (kick_drift) at once: no later pair of this pass reads it, and a
 // particle another thread reads is a waiting one. The largest squared displacement goes to max2.
 void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>& waiting, const Drift* drift, double& max2) {
+                std::vector<std::ptrdiff_t>* waiting, const Drift* drift, double& max2) {
   const std::uint32_t* const first = k.first;
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const off = k.off;
@@ -395,7 +395,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
       if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {
-        waiting.push_back(i);
+        if (waiting != nullptr) waiting->push_back(i);  // (nullptr: already known)
       } else {
         gather_kick(k, i);
         if (drift) max2 = std::max(max2, kick_drift(k, *drift, i));
@@ -516,7 +516,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
     double unused = 0.0;
-    force_pass(k, lo, hi, rows[lo], waiting, nullptr, unused);
+    force_pass(k, lo, hi, rows[lo], &waiting, nullptr, unused);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
@@ -632,6 +632,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
   if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
   std::vector<PaddedDouble> max_of(static_cast<std::size_t>(nt));
+  std::vector<const std::vector<std::ptrdiff_t>*> published(static_cast<std::size_t>(nt));
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
 #pragma omp parallel num_threads(nt)
@@ -644,6 +645,10 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    // The waiting particles (all in the later threads' ranges) are the same at every step of the
+    // segment: found in its first pass, then shared out evenly among the threads after the
+    // barrier (each is touched by one thread only between the two barriers).
+    std::vector<std::ptrdiff_t> share;
     ForcePass pass = k;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
     double affine = affine_since_build_;
@@ -653,12 +658,25 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       const bool last = steps + 1 == left;
       d.box.shift = next_shift(pass.box, dt);
       double mine = 0.0;
-      waiting.clear();
-      force_pass(pass, lo, hi, rows[lo], waiting, last ? nullptr : &d, mine);
+      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr, last ? nullptr : &d, mine);
+      if (steps == 0) published[static_cast<std::size_t>(t)] = &waiting;
       if (team > 1) {
 #pragma omp barrier
       }
-      for (const std::ptrdiff_t i : waiting) {
+      if (steps == 0) {
+        std::size_t total = 0;
+        for (const auto* w : published) total += w->size();
+        const std::size_t from = total * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+        const std::size_t to = total * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
+        std::size_t at = 0;
+        for (const auto* w : published) {
+          for (const std::ptrdiff_t i : *w) {
+            if (at >= from && at < to) share.push_back(i);
+            ++at;
+          }
+        }
+      }
+      for (const std::ptrdiff_t i : share) {
         gather_kick(pass, i);
         if (!last) mine = std::max(mine, kick_drift(pass, d, i));
       }
@@ -673,6 +691,9 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       pass.box.shift = d.box.shift;
       affine += affine_step;
       if (sort_due(first_step + steps) || 2.0 * std::sqrt(reduced) + affine >= skin) break;
+    }
+    if (team > 1) {  // the lists in `published` are read until every thread is here
+#pragma omp barrier
     }
     if (t == 0) {
       done = steps;

@@ -229,8 +229,8 @@ struct ForcePass {
 // The first half of the next step for one particle: half-kick with its force, drift, and the
 // tracked displacement (relative to the affine flow rate·(y − y_ref), so that a steady shear
 // does not force rebuilds). `box` has the Lees–Edwards shift of the new time. Returns the
-// squared tracked displacement. The same operations whether called from the separate loop or
-// fused into the force pass (results of run(n) and n × step() are the same bit for bit).
+// squared tracked displacement. The same operations in step() and run(n) (results of run(n)
+// and n × step() are the same bit for bit).
 struct Drift {
   Box box;
   double dt, hdt, flow, y_ref, wall_v;
@@ -327,11 +327,9 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
 // (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
 // computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
 // more than the mispredicted contact/sliding branches save.)
-// With `drift` (run(n) between its first and last step), each summed particle also gets the
-// first half of the next step (kick_drift) at once: no later pair of this pass reads it, and a
-// particle another thread reads is a waiting one. The largest squared displacement goes to max2.
+// `waiting` may be nullptr (the waiting particles are known already).
 void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>* waiting, const Drift* drift, double& max2) {
+                std::vector<std::ptrdiff_t>* waiting) {
   const std::uint32_t* const first = k.first;
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const off = k.off;
@@ -357,15 +355,13 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const double r2 = g.dx * g.dx + g.dy * g.dy;
       const double rs = bi.radius + bj.radius;
       if (r2 >= rs * rs) {
-        // apart: zero force and history; a pair apart at the last pass is already all zero (its
-        // cache lines stay clean: no write-back for the ~40 % of listed pairs not in contact)
-        if (state[q] != 0 || xi[q] != 0.0) {
-          if (update_history) xi[q] = 0.0;
-          state[q] = 0;
-          pfx[q] = 0.0;
-          pfy[q] = 0.0;
-          pft[q] = 0.0;
-        }
+        // (skipping these stores where the pair was apart already, to keep its lines clean, ran
+        // at 0.9x the speed at N = 8000)
+        if (update_history) xi[q] = 0.0;
+        state[q] = 0;
+        pfx[q] = 0.0;
+        pfy[q] = 0.0;
+        pft[q] = 0.0;
         continue;
       }
       const double r = std::sqrt(r2);
@@ -398,7 +394,6 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
         if (waiting != nullptr) waiting->push_back(i);  // (nullptr: already known)
       } else {
         gather_kick(k, i);
-        if (drift) max2 = std::max(max2, kick_drift(k, *drift, i));
       }
     }
   }
@@ -515,8 +510,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
-    double unused = 0.0;
-    force_pass(k, lo, hi, rows[lo], &waiting, nullptr, unused);
+    force_pass(k, lo, hi, rows[lo], &waiting);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
@@ -613,11 +607,14 @@ void Simulation::run(std::uint64_t n_steps) {
 
 std::uint64_t Simulation::run_segment(std::uint64_t left) {
   // Steps of one team of threads without a rebuild: per step the force pass (pairs, sums and the
-  // second half-kick, fused with the first half of the next step: one sweep over the particles),
-  // a barrier, the particles waiting for another thread's pairs, a barrier that also reduces the
-  // largest displacement for the rebuild decision (taken alike by every thread). Returns the
-  // steps done: until the last step of run() (whose pass does not drift) or a rebuild or sort is
-  // due (the next step's first half is then done).
+  // second half-kick) over the thread's range, a barrier, the particles waiting for another
+  // thread's pairs and the first half (kick, drift) of the next step, a barrier that also reduces
+  // the largest displacement for the rebuild decision (taken alike by every thread): two
+  // barriers per step instead of two fork/joins and a barrier. Returns the steps done: until the
+  // last step of run() (no first half after it) or a rebuild or sort is due (the next step's
+  // first half is then done). (Fusing the first half into the force pass, one sweep over the
+  // particles instead of two, ran at 0.9x the speed serially at N = 8000 and gained nothing on
+  // two threads: the sweeps stay separate.)
   if (!bodies_valid_) refresh_bodies();
   ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
   k.body = bodies_.data();
@@ -658,7 +655,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       const bool last = steps + 1 == left;
       d.box.shift = next_shift(pass.box, dt);
       double mine = 0.0;
-      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr, last ? nullptr : &d, mine);
+      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr);
       if (steps == 0) published[static_cast<std::size_t>(t)] = &waiting;
       if (team > 1) {
 #pragma omp barrier
@@ -679,6 +676,13 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       for (const std::ptrdiff_t i : share) {
         gather_kick(pass, i);
         if (!last) mine = std::max(mine, kick_drift(pass, d, i));
+      }
+      if (!last) {  // the first half of the next step for the thread's other particles
+        const std::uint32_t q_lo = rows[lo];
+        for (std::ptrdiff_t i = lo; i < hi; ++i) {
+          if (k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo) continue;  // in a share
+          mine = std::max(mine, kick_drift(pass, d, i));
+        }
       }
       ++steps;
       if (last) break;

@@ -138,8 +138,8 @@ TEST(DemDynamics, ResultsIndependentOfThreadCount) {
 }
 
 TEST(DemDynamics, RunOfManyStepsEqualsSingleStepsBitForBit) {
-  // run(n) fuses each step's kick and drift into the previous force pass and keeps one team of
-  // threads between rebuilds; step() does not. Across rebuilds (γ̇ = 0.2: every ~10 steps) and
+  // run(n) keeps one team of threads between rebuilds (the kick and drift of the waiting
+  // particles by another thread than their pass); step() does not. Across rebuilds (γ̇ = 0.2: every ~10 steps) and
   // re-sorts (every 40), on one and two threads, and with run() split at odd places.
   const auto pk = packing(1000, 0.8, 17);
   for (int threads : {1, 2}) {

@@ -5,11 +5,11 @@
 // pass over the particles in blocks that evaluates the pairs (i, j > i) of a block and then sums
 // each particle's pairs in a fixed order, fused with the second half-kick (threads own
 // contiguous ranges of particles; one barrier for the particles whose pairs another thread
-// evaluated). run(n) (without a wall drive) keeps one team of threads between rebuilds and fuses
-// the next step's kick and drift into the pass: one sweep and two barriers per step; it gives
-// the same result as n × step() bit for bit. Results are bit-identical for any number of threads
-// and a restored snapshot continues bit-for-bit. The particles are re-sorted in cell order every
-// sort_every steps.
+// evaluated). run(n) (without a wall drive) keeps one team of threads between rebuilds: two
+// barriers per step instead of two fork/joins and a barrier; it gives the same result as
+// n × step() bit for bit. Results are bit-identical for any number of threads and a restored
+// snapshot continues bit-for-bit. The particles are re-sorted in cell order every sort_every
+// steps.
 #include <array>
 #include <cstddef>
 #include <cstdint>

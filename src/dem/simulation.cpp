@@ -678,9 +678,12 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
         if (!last) mine = std::max(mine, kick_drift(pass, d, i));
       }
       if (!last) {  // the first half of the next step for the thread's other particles
-        const std::uint32_t q_lo = rows[lo];
+        std::size_t w = 0;  // the thread's own waiting particles (increasing) are in the shares
         for (std::ptrdiff_t i = lo; i < hi; ++i) {
-          if (k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo) continue;  // in a share
+          if (w < waiting.size() && waiting[w] == i) {
+            ++w;
+            continue;
+          }
           mine = std::max(mine, kick_drift(pass, d, i));
         }
       }

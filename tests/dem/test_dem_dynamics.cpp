@@ -141,7 +141,7 @@ TEST(DemDynamics, RunOfManyStepsEqualsSingleStepsBitForBit) {
   // run(n) keeps one team of threads between rebuilds (the kick and drift of the waiting
   // particles by another thread than their pass); step() does not. Across rebuilds (γ̇ = 0.2: every ~10 steps) and
   // re-sorts (every 40), on one and two threads, and with run() split at odd places.
-  const auto pk = packing(1000, 0.8, 17);
+  const auto pk = packing(600, 0.8, 17);
   for (int threads : {1, 2}) {
     auto fused = sheared(pk, 0.2, threads, 2.0, 40);
     auto single = sheared(pk, 0.2, threads, 2.0, 40);
@@ -152,6 +152,7 @@ TEST(DemDynamics, RunOfManyStepsEqualsSingleStepsBitForBit) {
     EXPECT_GT(fused.neighbor_builds(), 20u);
     EXPECT_EQ(fused.neighbor_builds(), single.neighbor_builds());
     EXPECT_EQ(fused.sorts(), single.sorts());
+    EXPECT_EQ(fused.sorts(), 6u);  // at construction and steps 40, 80, …, 200
     EXPECT_EQ(fused.time(), single.time());
     EXPECT_EQ(fused.strain(), single.strain());
     EXPECT_EQ(fused.box().shift, single.box().shift);

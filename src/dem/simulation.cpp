@@ -119,6 +119,7 @@ std::vector<std::uint32_t> Simulation::sort_particles() {
   std::vector<std::uint32_t> order = cell_order(p_, box_, settings_.skin);
   if (order.empty()) return order;
   p_.permute(order);
+  bodies_valid_ = false;
   std::vector<double> scratch(order.size());
   for (auto* v : {&disp_x_, &disp_y_}) {
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = (*v)[order[k]];
@@ -139,6 +140,7 @@ void Simulation::set_shear_rate(double rate, bool adjust_velocities, bool recomp
     for (std::size_t i = 0; i < p_.size(); ++i) {
       if (p_.group[i] == Group::free) p_.vx[i] += (rate - box_.rate) * p_.y[i];
     }
+    bodies_valid_ = false;
   }
   box_.rate = rate;
   if (recompute_forces) compute_forces();  // the images' velocity jump enters the dashpots
@@ -156,6 +158,7 @@ void Simulation::impose_shear_profile() {
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.group[i] == Group::free) p_.vx[i] += box_.rate * p_.y[i] - mean;
   }
+  bodies_valid_ = false;
 }
 
 void Simulation::set_wall_drive(const WallDrive& wall) {
@@ -215,10 +218,76 @@ struct ForcePass {
   const std::uint32_t *first, *second, *off, *inc, *rows;
   double *xi, *pfx, *pfy, *pft;
   std::uint8_t* state;
-  const double *x, *y, *rad, *mass, *inertia;
+  double *x, *y;
+  const double *rad, *mass, *inertia;
   double *vx, *vy, *om, *fx, *fy, *tq;
   const Group* grp;
+  double *dx, *dy;  // displacements since the last build, relative to the affine flow
+  BodyCache* body;  // the pair loop's copy of the disks (nullptr: not kept current)
 };
+
+// The first half of the next step for one particle: half-kick with its force, drift, and the
+// tracked displacement (relative to the affine flow rate·(y − y_ref), so that a steady shear
+// does not force rebuilds). `box` has the Lees–Edwards shift of the new time. Returns the
+// squared tracked displacement. The same operations in step() and run(n) (results of run(n)
+// and n × step() are the same bit for bit).
+struct Drift {
+  Box box;
+  double dt, hdt, flow, y_ref, wall_v;
+};
+inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
+  double* const x = k.x;
+  double* const y = k.y;
+  double* const vx = k.vx;
+  double* const vy = k.vy;
+  double* const om = k.om;
+  double* const dx = k.dx;
+  double* const dy = k.dy;
+  const double dt = d.dt, hdt = d.hdt;
+  const Box& box = d.box;
+  if (k.grp[i] == Group::free) {
+    const double im = 1.0 / k.mass[i];
+    vx[i] += k.fx[i] * im * hdt;
+    vy[i] += k.fy[i] * im * hdt;
+    om[i] += k.tq[i] / k.inertia[i] * hdt;
+    const double sx = vx[i] * dt;
+    const double sy = vy[i] * dt;
+    double xn = x[i] + sx;
+    double yn = y[i] + sy;
+    dx[i] += sx - d.flow * (y[i] - d.y_ref) * dt;
+    dy[i] += sy;
+    if (box.periodic_y) {
+      const double jump = box.rate * box.ly;
+      if (yn >= box.ly) {
+        yn -= box.ly;
+        xn -= box.shift;
+        vx[i] -= jump;
+      } else if (yn < 0.0) {
+        yn += box.ly;
+        xn += box.shift;
+        vx[i] += jump;
+      }
+      if (yn >= box.ly) yn = 0.0;
+    }
+    x[i] = wrap(xn, box.lx);
+    y[i] = yn;
+  } else if (k.grp[i] == Group::wall) {
+    vx[i] = d.wall_v;
+    vy[i] = 0.0;
+    om[i] = 0.0;
+    dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
+    x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
+  }
+  if (k.body != nullptr) {
+    BodyCache& b = k.body[i];
+    b.x = x[i];
+    b.y = y[i];
+    b.vx = vx[i];
+    b.vy = vy[i];
+    b.omega = om[i];
+  }
+  return dx[i] * dx[i] + dy[i] * dy[i];
+}
 
 // The sum over particle i's pairs in increasing pair order (fixed: independent of threads),
 // fused with the second half-kick of velocity Verlet.
@@ -258,8 +327,9 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
 // (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
 // computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
 // more than the mispredicted contact/sliding branches save.)
+// `waiting` may be nullptr (the waiting particles are known already).
 void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>& waiting) {
+                std::vector<std::ptrdiff_t>* waiting) {
   const std::uint32_t* const first = k.first;
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const off = k.off;
@@ -270,14 +340,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
   double* const pfy = k.pfy;
   double* const pft = k.pft;
   std::uint8_t* const state = k.state;
-  const double* const x = k.x;
-  const double* const y = k.y;
-  const double* const rad = k.rad;
-  const double* const mass = k.mass;
-  const double* const vx = k.vx;
-  const double* const vy = k.vy;
-  const double* const om = k.om;
-  const Group* const grp = k.grp;
+  const BodyCache* const body = k.body;
   const Box box = k.box;
   const double dt = k.dt;
   const bool update_history = k.update_history;
@@ -286,12 +349,14 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
     const std::uint32_t q1 = rows[b1];
     for (std::uint32_t q = rows[b0]; q < q1; ++q) {
-      const std::uint32_t i = first[q];
-      const std::uint32_t j = second[q];
-      const PairGeometry g = minimum_image(box, x[i], y[i], x[j], y[j]);
+      const BodyCache& bi = body[first[q]];
+      const BodyCache& bj = body[second[q]];
+      const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
       const double r2 = g.dx * g.dx + g.dy * g.dy;
-      const double rs = rad[i] + rad[j];
+      const double rs = bi.radius + bj.radius;
       if (r2 >= rs * rs) {
+        // (skipping these stores where the pair was apart already, to keep its lines clean, ran
+        // at 0.9x the speed at N = 8000)
         if (update_history) xi[q] = 0.0;
         state[q] = 0;
         pfx[q] = 0.0;
@@ -304,15 +369,15 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
       const double nx = g.dx * inv_r;
       const double ny = g.dy * inv_r;
       const double overlap = rs - r;
-      const double dvx = vx[i] - vx[j] + g.dvx;
-      const double dvy = vy[i] - vy[j];
+      const double dvx = bi.vx - bj.vx + g.dvx;
+      const double dvy = bi.vy - bj.vy;
       const double vn = dvx * nx + dvy * ny;
-      const double vt = -dvx * ny + dvy * nx - (rad[i] * om[i] + rad[j] * om[j]);
+      const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
       double meff;
-      if (grp[i] == Group::free && grp[j] == Group::free) {
-        meff = mass[i] * mass[j] / (mass[i] + mass[j]);
+      if (bi.group == Group::free && bj.group == Group::free) {
+        meff = bi.mass * bj.mass / (bi.mass + bj.mass);
       } else {
-        meff = (grp[i] == Group::free) ? mass[i] : mass[j];
+        meff = (bi.group == Group::free) ? bi.mass : bj.mass;
       }
       const double fn = k.normal.force(overlap, vn, meff);
       bool sliding = false;
@@ -326,7 +391,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
       if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {
-        waiting.push_back(i);
+        if (waiting != nullptr) waiting->push_back(i);  // (nullptr: already known)
       } else {
         gather_kick(k, i);
       }
@@ -336,61 +401,116 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::ui
 
 }  // namespace
 
+namespace {
+
+ForcePass make_pass(const SimulationSettings& settings, const Box& box, PairList& pairs,
+                    const std::vector<std::uint32_t>& rows, Particles& p, std::vector<double>& disp_x,
+                    std::vector<double>& disp_y, bool update_history, bool kick) {
+  const ContactParameters& c = settings.contact;
+  return ForcePass{NormalSpringDashpot{c.k_n, c.eta_n, c.clip_attractive},
+                   TangentialCundallStrack{c.k_t, c.eta_t, c.mu},
+                   settings.dt,
+                   0.5 * settings.dt,
+                   update_history,
+                   kick,
+                   box,
+                   pairs.first.data(),
+                   pairs.second.data(),
+                   pairs.offsets.data(),
+                   pairs.incident.data(),
+                   rows.data(),
+                   pairs.xi.data(),
+                   pairs.fx.data(),
+                   pairs.fy.data(),
+                   pairs.ft.data(),
+                   pairs.state.data(),
+                   p.x.data(),
+                   p.y.data(),
+                   p.radius.data(),
+                   p.mass.data(),
+                   p.inertia.data(),
+                   p.vx.data(),
+                   p.vy.data(),
+                   p.omega.data(),
+                   p.fx.data(),
+                   p.fy.data(),
+                   p.torque.data(),
+                   p.group.data(),
+                   disp_x.data(),
+                   disp_y.data(),
+                   nullptr};
+}
+
+// Thread `part` of `team` owns the particles [split(part), split(part + 1)): equal pair counts.
+std::ptrdiff_t split_at(const std::uint32_t* rows, std::ptrdiff_t n, int part, int team) {
+  if (part <= 0) return 0;
+  if (part >= team) return n;
+  const std::uint32_t m = rows[n];
+  const std::uint64_t target = static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(team);
+  return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
+}
+
+// The Lees–Edwards shift one step later.
+double next_shift(const Box& b, double dt) {
+  const double ds = b.rate * b.ly * dt;
+  return (b.periodic_y && ds != 0.0) ? wrap(b.shift + ds, b.lx) : b.shift;
+}
+
+// A thread's list of particles summed after the barrier, moved out of its shared slot so that
+// the pushes touch no memory shared with the other threads (the slots' headers share a line).
+class WaitingList {
+ public:
+  explicit WaitingList(std::vector<std::ptrdiff_t>& slot) : slot_(slot) { list_.swap(slot_); list_.clear(); }
+  ~WaitingList() { list_.swap(slot_); }
+  WaitingList(const WaitingList&) = delete;
+  WaitingList& operator=(const WaitingList&) = delete;
+  std::vector<std::ptrdiff_t>& get() { return list_; }
+
+ private:
+  std::vector<std::ptrdiff_t>& slot_;
+  std::vector<std::ptrdiff_t> list_;
+};
+
+struct alignas(64) PaddedDouble {
+  double value = 0.0;
+};
+
+}  // namespace
+
+int Simulation::team_size() const {
+  return std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(p_.size())));
+}
+
+void Simulation::refresh_bodies() {
+  const std::size_t n = p_.size();
+  bodies_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bodies_[i] = BodyCache{p_.x[i], p_.y[i], p_.vx[i], p_.vy[i], p_.omega[i], p_.radius[i], p_.mass[i], p_.group[i]};
+  }
+  bodies_valid_ = true;
+}
+
 void Simulation::evaluate_forces(bool update_history, bool kick) {
-  const ContactParameters& c = settings_.contact;
-  ForcePass k{NormalSpringDashpot{c.k_n, c.eta_n, c.clip_attractive},
-              TangentialCundallStrack{c.k_t, c.eta_t, c.mu},
-              settings_.dt,
-              0.5 * settings_.dt,
-              update_history,
-              kick,
-              box_,
-              pairs_.first.data(),
-              pairs_.second.data(),
-              pairs_.offsets.data(),
-              pairs_.incident.data(),
-              rows_.data(),
-              pairs_.xi.data(),
-              pairs_.fx.data(),
-              pairs_.fy.data(),
-              pairs_.ft.data(),
-              pairs_.state.data(),
-              p_.x.data(),
-              p_.y.data(),
-              p_.radius.data(),
-              p_.mass.data(),
-              p_.inertia.data(),
-              p_.vx.data(),
-              p_.vy.data(),
-              p_.omega.data(),
-              p_.fx.data(),
-              p_.fy.data(),
-              p_.torque.data(),
-              p_.group.data()};
+  if (!bodies_valid_) refresh_bodies();
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, update_history, kick);
+  k.body = bodies_.data();
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  const std::uint32_t m = rows_[static_cast<std::size_t>(n)];
   const std::uint32_t* rows = rows_.data();
-  const int nt = std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(n)));
+  const int nt = team_size();
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
   // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
   if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
-#pragma omp parallel num_threads(nt) firstprivate(k)
+#pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
 #ifdef _OPENMP
     t = omp_get_thread_num();
     team = omp_get_num_threads();
 #endif
-    std::vector<std::ptrdiff_t>& waiting = waiting_[static_cast<std::size_t>(t)];
-    waiting.clear();
-    const auto split = [&](int part) -> std::ptrdiff_t {
-      if (part <= 0) return 0;
-      if (part >= team) return n;
-      const std::uint64_t target = static_cast<std::uint64_t>(m) * static_cast<std::uint64_t>(part) / static_cast<std::uint64_t>(team);
-      return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
-    };
-    const std::ptrdiff_t lo = split(t), hi = split(t + 1);
-    force_pass(k, lo, hi, rows[lo], waiting);
+    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
+    std::vector<std::ptrdiff_t>& waiting = list.get();
+    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    force_pass(k, lo, hi, rows[lo], &waiting);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
@@ -408,80 +528,29 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
 void Simulation::integrate_first_half() {
   const double dt = settings_.dt;
   const double hdt = 0.5 * dt;
-  const double ds = box_.rate * box_.ly * dt;
-  if (box_.periodic_y && ds != 0.0) {
-    box_.shift = wrap(box_.shift + ds, box_.lx);
-  }
+  box_.shift = next_shift(box_, dt);
   double wall_v = 0.0;
   if (wall_.enabled) {
     wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
     wall_.displacement += wall_.velocity * dt;
     wall_v = wall_.velocity;
   }
-  const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  double* x = p_.x.data();
-  double* y = p_.y.data();
-  double* vx = p_.vx.data();
-  double* vy = p_.vy.data();
-  double* om = p_.omega.data();
-  const double* fx = p_.fx.data();
-  const double* fy = p_.fy.data();
-  const double* tq = p_.torque.data();
-  const double* mass = p_.mass.data();
-  const double* inertia = p_.inertia.data();
-  const Group* grp = p_.group.data();
-  double* dx = disp_x_.data();
-  double* dy = disp_y_.data();
-  const Box box = box_;
-  const double jump = box.rate * box.ly;
-  // displacements are tracked relative to the affine flow (rate·(y − y_ref)) so that a steady
-  // shear does not force rebuilds; the affine part of a pair's relative motion is bounded by
-  // |rate|·(reach of a listed pair) per unit time and accumulated separately.
-  double flow = box.rate, y_ref = 0.0;
-  if (!box.periodic_y) {
-    flow = wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0;
-    y_ref = wall_bottom_;
+  // the affine part of a pair's relative motion is bounded by |flow|·(reach of a listed pair)
+  // per unit time and accumulated separately
+  Drift d{box_, dt, hdt, box_.rate, 0.0, wall_v};
+  if (!box_.periodic_y) {
+    d.flow = wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0;
+    d.y_ref = wall_bottom_;
   }
-  affine_since_build_ += std::fabs(flow) * pair_reach_ * dt;
+  affine_since_build_ += std::fabs(d.flow) * pair_reach_ * dt;
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  if (bodies_valid_) k.body = bodies_.data();
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
   double max2 = 0.0;
-  const int nt = thread_count(settings_.threads);
+  const int nt = team_size();
   (void)nt;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (grp[i] == Group::free) {
-      const double im = 1.0 / mass[i];
-      vx[i] += fx[i] * im * hdt;
-      vy[i] += fy[i] * im * hdt;
-      om[i] += tq[i] / inertia[i] * hdt;
-      const double sx = vx[i] * dt;
-      const double sy = vy[i] * dt;
-      double xn = x[i] + sx;
-      double yn = y[i] + sy;
-      dx[i] += sx - flow * (y[i] - y_ref) * dt;
-      dy[i] += sy;
-      if (box.periodic_y) {
-        if (yn >= box.ly) {
-          yn -= box.ly;
-          xn -= box.shift;
-          vx[i] -= jump;
-        } else if (yn < 0.0) {
-          yn += box.ly;
-          xn += box.shift;
-          vx[i] += jump;
-        }
-        if (yn >= box.ly) yn = 0.0;
-      }
-      x[i] = wrap(xn, box.lx);
-      y[i] = yn;
-    } else if (grp[i] == Group::wall) {
-      vx[i] = wall_v;
-      vy[i] = 0.0;
-      om[i] = 0.0;
-      dx[i] += (wall_v - flow * (y[i] - y_ref)) * dt;
-      x[i] = wrap(x[i] + wall_v * dt, box.lx);
-    }
-    max2 = std::max(max2, dx[i] * dx[i] + dy[i] * dy[i]);
-  }
+  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift(k, d, i));
   max_disp_ = std::sqrt(max2);
   time_ += dt;
   if (box_.periodic_y) strain_ += box_.rate * dt;
@@ -493,7 +562,10 @@ void Simulation::integrate_second_half() {
   const double hdt = 0.5 * settings_.dt;
   wall_.velocity += (wall_.sigma * box_.lx + wall_force_) / wall_.mass * hdt;
   for (std::size_t i = 0; i < p_.size(); ++i) {
-    if (p_.group[i] == Group::wall) p_.vx[i] = wall_.velocity;
+    if (p_.group[i] == Group::wall) {
+      p_.vx[i] = wall_.velocity;
+      if (bodies_valid_) bodies_[i].vx = wall_.velocity;
+    }
   }
 }
 
@@ -503,9 +575,13 @@ bool Simulation::needs_rebuild() const {
   return 2.0 * max_disp_ + affine_since_build_ >= settings_.skin;
 }
 
+bool Simulation::sort_due(std::uint64_t step) const {
+  return settings_.sort_every > 0 && step % settings_.sort_every == 0;
+}
+
 void Simulation::step() {
   integrate_first_half();
-  const bool sort = settings_.sort_every > 0 && (steps_ + 1) % settings_.sort_every == 0;
+  const bool sort = sort_due(steps_ + 1);
   if (sort) (void)sort_particles();
   if (sort || needs_rebuild()) rebuild_neighbors();
   evaluate_forces(true, true);
@@ -514,7 +590,137 @@ void Simulation::step() {
 }
 
 void Simulation::run(std::uint64_t n_steps) {
-  for (std::uint64_t s = 0; s < n_steps; ++s) step();
+  if (n_steps == 0) return;
+  if (wall_.enabled) {  // the wall's kick needs the summed wall force between the passes
+    for (std::uint64_t s = 0; s < n_steps; ++s) step();
+    return;
+  }
+  integrate_first_half();
+  std::uint64_t left = n_steps;
+  while (left > 0) {
+    const bool sort = sort_due(steps_ + 1);
+    if (sort) (void)sort_particles();
+    if (sort || needs_rebuild()) rebuild_neighbors();
+    left -= run_segment(left);
+  }
+}
+
+std::uint64_t Simulation::run_segment(std::uint64_t left) {
+  // Steps of one team of threads without a rebuild: per step the force pass (pairs, sums and the
+  // second half-kick) over the thread's range, a barrier, the particles waiting for another
+  // thread's pairs and the first half (kick, drift) of the next step, a barrier that also reduces
+  // the largest displacement for the rebuild decision (taken alike by every thread): two
+  // barriers per step instead of two fork/joins and a barrier. Returns the steps done: until the
+  // last step of run() (no first half after it) or a rebuild or sort is due (the next step's
+  // first half is then done). (Fusing the first half into the force pass, one sweep over the
+  // particles instead of two, ran at 0.9x the speed serially at N = 8000 and gained nothing on
+  // two threads: the sweeps stay separate.)
+  if (!bodies_valid_) refresh_bodies();
+  ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
+  k.body = bodies_.data();
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
+  const std::uint32_t* rows = rows_.data();
+  const int nt = team_size();
+  const double dt = settings_.dt;
+  const double flow = box_.periodic_y ? box_.rate : (wall_gap_ > 0.0 ? wall_.velocity / wall_gap_ : 0.0);
+  const double y_ref = box_.periodic_y ? 0.0 : wall_bottom_;
+  const double affine_step = std::fabs(flow) * pair_reach_ * dt;
+  const double skin = settings_.skin;
+  const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
+  if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
+  std::vector<PaddedDouble> max_of(static_cast<std::size_t>(nt));
+  std::vector<const std::vector<std::ptrdiff_t>*> published(static_cast<std::size_t>(nt));
+  std::uint64_t done = 0;
+  double shift = box_.shift, max2 = 0.0;
+#pragma omp parallel num_threads(nt)
+  {
+    int t = 0, team = 1;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+    team = omp_get_num_threads();
+#endif
+    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
+    std::vector<std::ptrdiff_t>& waiting = list.get();
+    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    // The waiting particles (all in the later threads' ranges) are the same at every step of the
+    // segment: found in its first pass, then shared out evenly among the threads after the
+    // barrier (each is touched by one thread only between the two barriers).
+    std::vector<std::ptrdiff_t> share;
+    ForcePass pass = k;
+    Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
+    double affine = affine_since_build_;
+    std::uint64_t steps = 0;
+    double reduced = 0.0;
+    for (;;) {
+      const bool last = steps + 1 == left;
+      d.box.shift = next_shift(pass.box, dt);
+      double mine = 0.0;
+      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr);
+      if (steps == 0) published[static_cast<std::size_t>(t)] = &waiting;
+      if (team > 1) {
+#pragma omp barrier
+      }
+      if (steps == 0) {
+        std::size_t total = 0;
+        for (const auto* w : published) total += w->size();
+        const std::size_t from = total * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
+        const std::size_t to = total * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
+        std::size_t at = 0;
+        for (const auto* w : published) {
+          for (const std::ptrdiff_t i : *w) {
+            if (at >= from && at < to) share.push_back(i);
+            ++at;
+          }
+        }
+      }
+      for (const std::ptrdiff_t i : share) {
+        gather_kick(pass, i);
+        if (!last) mine = std::max(mine, kick_drift(pass, d, i));
+      }
+      if (!last) {  // the first half of the next step for the thread's other particles
+        std::size_t w = 0;  // the thread's own waiting particles (increasing) are in the shares
+        for (std::ptrdiff_t i = lo; i < hi; ++i) {
+          if (w < waiting.size() && waiting[w] == i) {
+            ++w;
+            continue;
+          }
+          mine = std::max(mine, kick_drift(pass, d, i));
+        }
+      }
+      ++steps;
+      if (last) break;
+      max_of[static_cast<std::size_t>(t)].value = mine;
+      if (team > 1) {
+#pragma omp barrier
+      }
+      reduced = 0.0;
+      for (const PaddedDouble& v : max_of) reduced = std::max(reduced, v.value);
+      pass.box.shift = d.box.shift;
+      affine += affine_step;
+      if (sort_due(first_step + steps) || 2.0 * std::sqrt(reduced) + affine >= skin) break;
+    }
+    if (team > 1) {  // the lists in `published` are read until every thread is here
+#pragma omp barrier
+    }
+    if (t == 0) {
+      done = steps;
+      max2 = reduced;
+      shift = pass.box.shift;
+    }
+  }  // omp parallel
+  // the clock, in the order step() advances it
+  const bool drifted = done < left;
+  for (std::uint64_t s = 0; s < done; ++s) {
+    if (s + 1 == done && !drifted) break;
+    affine_since_build_ += affine_step;
+    time_ += dt;
+    if (box_.periodic_y) strain_ += box_.rate * dt;
+  }
+  box_.shift = shift;
+  if (drifted || done > 1) max_disp_ = std::sqrt(max2);
+  steps_ += done;
+  wall_force_ = 0.0;
+  return done;
 }
 
 Measurement Simulation::measure() const {
@@ -610,6 +816,7 @@ void Simulation::restore(const Snapshot& s) {
     throw std::invalid_argument("inconsistent snapshot");
   }
   p_ = s.particles;
+  bodies_valid_ = false;
   box_ = s.box;
   pairs_ = s.pairs;
   index_rows();

@@ -1,12 +1,15 @@
 #pragma once
 // Frictional-disk DEM: velocity-Verlet (translation and rotation, LAMMPS nve/sphere ordering:
 // the contact forces see the half-step velocities) with Lees–Edwards simple shear or a rigid top
-// wall driven by a shear force. Per step: one loop over the particles (kick and drift), then one
+// wall driven by a shear force. A step: one loop over the particles (kick and drift), then one
 // pass over the particles in blocks that evaluates the pairs (i, j > i) of a block and then sums
 // each particle's pairs in a fixed order, fused with the second half-kick (threads own
 // contiguous ranges of particles; one barrier for the particles whose pairs another thread
-// evaluated) — results are bit-identical for any number of threads and a restored snapshot
-// continues bit-for-bit. The particles are re-sorted in cell order every sort_every steps.
+// evaluated). run(n) (without a wall drive) keeps one team of threads between rebuilds: two
+// barriers per step instead of two fork/joins and a barrier; it gives the same result as
+// n × step() bit for bit. Results are bit-identical for any number of threads and a restored
+// snapshot continues bit-for-bit. The particles are re-sorted in cell order every sort_every
+// steps.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -73,6 +76,13 @@ struct Snapshot {
   WallDrive wall;
 };
 
+// The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
+// eight arrays): a copy of Particles kept current by the simulation (internal).
+struct alignas(64) BodyCache {
+  double x, y, vx, vy, omega, radius, mass;
+  Group group;
+};
+
 class Simulation {
  public:
   // Validates the settings and the box (disks smaller than the box, dt vs contact time), builds
@@ -114,7 +124,10 @@ class Simulation {
   // history (tests, after editing state).
   void compute_forces();
   // Direct access for tests and protocols that edit the state (call compute_forces after).
-  Particles& mutable_particles() { return p_; }
+  Particles& mutable_particles() {
+    bodies_valid_ = false;
+    return p_;
+  }
   void rebuild_neighbors();
   // Sorts the particles in cell order now (as at a sorting step) and returns the permutation
   // (new index k holds the particle that had index order[k]); empty if nothing was sorted
@@ -128,8 +141,12 @@ class Simulation {
   void integrate_first_half();
   void integrate_second_half();
   [[nodiscard]] bool needs_rebuild() const;
+  [[nodiscard]] bool sort_due(std::uint64_t step) const;  // is step number `step` a sorting step
+  [[nodiscard]] int team_size() const;                     // threads of the parallel loops
+  std::uint64_t run_segment(std::uint64_t left);
   void set_wall_geometry_from_state();
   void index_rows();
+  void refresh_bodies();
 
   Particles p_;
   Box box_;
@@ -150,6 +167,8 @@ class Simulation {
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
   std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
+  std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
+  bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

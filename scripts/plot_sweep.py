@@ -10,6 +10,12 @@ taken from the sweep's rows when they are the same at every point):
 
     scripts/plot_sweep.py runs/map
     scripts/plot_sweep.py runs/map --rheochaos build/bin/rheochaos --model-flags "--b 1 --c 1"
+    scripts/plot_sweep.py runs/map --annotate      # lambda_1 (+- error) written in every cell
+
+For a (gamma, length) sweep the lines of constant L/sqrt(Gamma) are drawn (the model is invariant
+under t -> t/Gamma, y -> y/sqrt(Gamma), so its class depends on L/sqrt(Gamma) alone and
+lambda_1 * Gamma is a function of it), and DIR/sweep_scaling.png plots lambda_1 * Gamma against
+L/sqrt(Gamma) for every row.
 """
 import argparse
 import json
@@ -108,6 +114,53 @@ def draw_boundaries(ax, report, phi_is_x):
             ax.plot(*xy, color=colour, linestyle=style, linewidth=1.2, label=label if index == 0 else None)
 
 
+def draw_scaling_lines(ax, xs, ys, gamma_is_x):
+    """Lines of constant L/sqrt(Gamma) through the grid's points (the model's scaling invariant)."""
+    gammas, lengths = (xs, ys) if gamma_is_x else (ys, xs)
+    ells = sorted({round(float(L / np.sqrt(g)), 6) for g in gammas for L in lengths})
+    g = np.geomspace(0.5 * np.min(gammas), 2 * np.max(gammas), 50)
+    for ell in ells:
+        L = ell * np.sqrt(g)
+        ax.plot(*((g, L) if gamma_is_x else (L, g)), color="k", linewidth=0.5, alpha=0.4)
+    ax.plot([], [], color="k", linewidth=0.5, alpha=0.4, label=r"constant $L/\sqrt{\Gamma}$")
+
+
+def annotate(ax, rows, xname, yname, one_axis):
+    """lambda_1 (and its error) in each cell of seed 0."""
+    for r in rows:
+        if r["seed"] != "0" and not one_axis:
+            continue
+        lam, err = float(r["lambda1"]), float(r["lambda1_err"])
+        if np.isnan(lam):
+            continue
+        x = float(r[xname])
+        y = float(r["seed"]) if one_axis else float(r[yname])
+        text = f"{lam:.3g}" + ("" if np.isnan(err) else f"\n\u00b1{err:.2g}")
+        ax.text(x, y, text, ha="center", va="center", fontsize=6)
+
+
+def scaling_plot(rows, out):
+    """lambda_1 * Gamma against L/sqrt(Gamma), one marker per row, coloured by class."""
+    fig, ax = plt.subplots(figsize=(5.2, 3.6))
+    for k, name in enumerate(CLASSES):
+        sel = [r for r in rows if r["class"] == name and r["lambda1"] != "nan"]
+        if not sel:
+            continue
+        ell = np.array([float(r["length"]) / np.sqrt(float(r["gamma"])) for r in sel])
+        lam = np.array([float(r["lambda1"]) * float(r["gamma"]) for r in sel])
+        err = np.array([float(r["lambda1_err"]) * float(r["gamma"]) for r in sel])
+        ax.errorbar(ell, lam, yerr=np.nan_to_num(err), fmt="o", color=COLOURS[k], mec="k", ms=5,
+                    capsize=2, label=name)
+    ax.axhline(0, color="k", linewidth=0.5)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$L/\sqrt{\Gamma}$")
+    ax.set_ylabel(r"$\lambda_1 \Gamma$")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=150)
+    print(f"plot_sweep: wrote {out}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("directory", help="the sweep's --output directory (holds sweep.csv)")
@@ -116,6 +169,7 @@ def main():
     parser.add_argument("--bc", default="walls", help="boundary condition of the sweep (for the finite-L window)")
     parser.add_argument("--model-flags", default="", help="model flags of the sweep, passed to phase-diagram")
     parser.add_argument("--no-boundaries", action="store_true", help="do not overlay the linear-stability boundaries")
+    parser.add_argument("--annotate", action="store_true", help="write lambda_1 +- error in every cell")
     args = parser.parse_args()
 
     meta, rows = read_sweep(Path(args.directory) / "sweep.csv")
@@ -163,6 +217,14 @@ def main():
             draw_boundaries(ax, report, xname == "phi")
             ax.set_xlim(limits[0])
             ax.set_ylim(limits[1])
+    if {xname, yname} == {"gamma", "length"}:
+        limits = ax.get_xlim(), ax.get_ylim()
+        draw_scaling_lines(ax, xs, ys, xname == "gamma")
+        ax.set_xlim(limits[0])
+        ax.set_ylim(limits[1])
+        scaling_plot(rows, Path(args.directory) / "sweep_scaling.png")
+    if args.annotate:
+        annotate(ax, rows, xname, yname, one_axis)
     ax.set_xlabel(LABELS.get(xname, xname))
     ax.set_ylabel(LABELS.get(yname, yname))
     present = sorted({int(c) for c in code[~np.isnan(code)]})

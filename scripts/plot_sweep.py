@@ -199,7 +199,7 @@ def main():
     xs = np.where(np.isnan(xs), np.interp(np.arange(nx), np.flatnonzero(~np.isnan(xs)), xs[~np.isnan(xs)]), xs)
     ys = np.where(np.isnan(ys), np.interp(np.arange(ny), np.flatnonzero(~np.isnan(ys)), ys[~np.isnan(ys)]), ys)
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    fig, ax = plt.subplots(figsize=(7.6, 4.8))
     ax.pcolormesh(edges(xs, xspacing == "log"), edges(ys, yspacing == "log" and not one_axis), code,
                   cmap=ListedColormap(COLOURS), vmin=-0.5, vmax=len(CLASSES) - 0.5, shading="flat")
     my, mx = np.nonzero(mixed)
@@ -230,7 +230,7 @@ def main():
     present = sorted({int(c) for c in code[~np.isnan(code)]})
     handles = [Patch(facecolor=COLOURS[k], edgecolor="k", label=CLASSES[k]) for k in present]
     handles += ax.get_legend_handles_labels()[0]
-    ax.legend(handles=handles, fontsize=7, loc="best", framealpha=0.8)
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1), framealpha=0.8)
     ax.set_title(f"sweep: {len(rows)} of {meta.get('tasks', '?')} runs", fontsize=9)
     out = Path(args.output) if args.output else Path(args.directory) / "sweep_map.png"
     fig.tight_layout()

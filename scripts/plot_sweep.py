@@ -60,6 +60,22 @@ def axes_of(meta):
     return axes
 
 
+def grid_values(meta):
+    """Every axis's grid values from the '# grid:' line (FIRST:LAST:POINTS, lin or log)."""
+    values = []
+    for part in meta["grid"].split():
+        if part.startswith(("x=", "y=")):
+            _name, first, last, points, spacing = part[2:].split(":")
+            first, last, points = float(first), float(last), int(points)
+            if points == 1:
+                values.append(np.array([first]))
+            elif spacing == "log":
+                values.append(np.geomspace(first, last, points))
+            else:
+                values.append(np.linspace(first, last, points))
+    return values
+
+
 def edges(values, log):
     """Cell edges around sorted grid values (midpoints; in log space for a log axis)."""
     v = np.log(values) if log else np.asarray(values, dtype=float)
@@ -195,9 +211,18 @@ def main():
         ix, iy = int(r["ix"]), int(r["iy"])
         if not one_axis and r["class"] in CLASSES and not np.isnan(code[iy, ix]) and CLASSES.index(r["class"]) != code[iy, ix]:
             mixed[iy, ix] = True
-    # Points not computed yet have no value on their axis: fill from the others for the edges.
-    xs = np.where(np.isnan(xs), np.interp(np.arange(nx), np.flatnonzero(~np.isnan(xs)), xs[~np.isnan(xs)]), xs)
-    ys = np.where(np.isnan(ys), np.interp(np.arange(ny), np.flatnonzero(~np.isnan(ys)), ys[~np.isnan(ys)]), ys)
+    # Points not computed yet have no value on their axis: take it from the '# grid:' line.
+    grid = grid_values(meta)
+    if len(grid[0]) >= nx:
+        nx = len(grid[0])
+        xs = np.where(np.isnan(np.resize(xs, nx)) | (np.arange(nx) >= len(xs)), grid[0], np.resize(xs, nx))
+        code = np.pad(code, ((0, 0), (0, nx - code.shape[1])), constant_values=np.nan)
+        mixed = np.pad(mixed, ((0, 0), (0, nx - mixed.shape[1])))
+    if not one_axis and len(grid) > 1 and len(grid[1]) >= ny:
+        ny = len(grid[1])
+        ys = np.where(np.isnan(np.resize(ys, ny)) | (np.arange(ny) >= len(ys)), grid[1], np.resize(ys, ny))
+        code = np.pad(code, ((0, ny - code.shape[0]), (0, 0)), constant_values=np.nan)
+        mixed = np.pad(mixed, ((0, ny - mixed.shape[0]), (0, 0)))
 
     fig, ax = plt.subplots(figsize=(7.6, 4.8))
     ax.pcolormesh(edges(xs, xspacing == "log"), edges(ys, yspacing == "log" and not one_axis), code,

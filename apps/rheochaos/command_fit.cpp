@@ -1,6 +1,7 @@
 // rheochaos fit flowcurve FILE…: a(φ) per file with b, c shared, the a(φ) power law for three or
 // more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
-// rheochaos fit gamma FILE: Γ from a time series of the response to a stress step.
+// rheochaos fit gamma FILE: Γ from a time series of the response to a stress step, or from the
+// statistics of a stress-controlled run (--from statistics).
 #include <fstream>
 #include <iostream>
 
@@ -27,18 +28,28 @@ struct FitGammaOptions {
   options::OptionTable table;
 };
 
-int run_gamma(const FitGammaOptions& o) {
-  const auto& r = o.request;
-  const auto experiment = r.experiment();
-  const auto data = recording::read_step_response(r.file, r.t_step);
-  const fit::GammaFit result = fit::fit_gamma_step(data, experiment, r.settings);
-  const auto j = reports::to_json(result, data);
+template <class Result>
+int report_gamma(const FitGammaOptions& o, const Result& result, const nlohmann::json& j) {
   if (!o.common.output_dir.empty()) write_json_file(prepare_output_dir(o.common.output_dir) / "fit.json", j);
   for (const auto& w : result.warnings) std::cerr << "rheochaos: warning: " << w << '\n';
   print_result(o.common, j, reports::to_text(result));
   if (result.converged) return 0;
   std::cerr << "rheochaos: error: the Gamma fit did not converge: " << result.why << " (best point printed above)\n";
   return exit_failure;
+}
+
+int run_gamma(const FitGammaOptions& o) {
+  const auto& r = o.request;
+  if (r.from_statistics()) {
+    const auto experiment = r.statistics_experiment();
+    const auto data = recording::read_rate_series(r.file, r.t_step);
+    const auto result = fit::fit_gamma_statistics(data, experiment, r.statistics_settings());
+    return report_gamma(o, result, reports::to_json(result, data));
+  }
+  const auto experiment = r.experiment();
+  const auto data = recording::read_step_response(r.file, r.t_step);
+  const auto result = fit::fit_gamma_step(data, experiment, r.step_settings());
+  return report_gamma(o, result, reports::to_json(result, data));
 }
 
 int run(const FitFlowCurveOptions& o) {
@@ -83,7 +94,7 @@ void register_fit(CLI::App& app, Registry& registry) {
   registry.push_back({sub, &o->table, [o] { return run(*o); }});
 
   auto g = std::make_shared<FitGammaOptions>();
-  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to the mean strain rate after a stress step (time_series.csv)");
+  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv)");
   options::add_common_options(g->table, g->common);
   options::add_gamma_fit_options(g->table, g->request);
   add_options(*gamma, g->table);

@@ -44,20 +44,30 @@ void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {
   add_model_options(t, r.model, /*with_gamma=*/false);
   t.group("Options");
   t.positional("file", r.file, "Time series (t, mean_gdot) of a model or DEM run");
-  t.number("sigma-before", r.sigma_before, "Stress before the step (stationary flow)").required = true;
-  t.number("sigma", r.sigma, "Stress after the step").required = true;
-  t.number("t-step", r.t_step, "Time of the step in the file (rows up to it are dropped)");
+  t.text("from", r.from, "What the data are: step (the response to a stress step) | statistics (a stress-controlled run)");
+  t.number("sigma-before", r.sigma_before, "Stress before the step (stationary flow; --from step)");
+  t.number("sigma", r.sigma, "Stress after the step, or the run's stress (--from statistics)").required = true;
+  t.number("t-step", r.t_step, "Time of the step in the file (rows up to it are dropped; statistics: the start)");
   t.number("phi", r.phi, "Packing fraction");
   t.text("bc", r.bc, "Boundary condition: walls | top | plate");
   t.number("length", r.length, "System size L");
   t.integer("points", r.points, "Grid nodes");
   t.number("plate-mass", r.plate_mass, "Plate mass per unit area (bc plate)");
-  t.number("gamma-min", r.settings.gamma_min, "Smallest Gamma of the starting scan");
-  t.number("gamma-max", r.settings.gamma_max, "Largest Gamma of the starting scan");
+  t.number("gamma-min", r.gamma_min, "Smallest Gamma of the scan (default 1e-5 step, 1e-4 statistics)");
+  t.number("gamma-max", r.gamma_max, "Largest Gamma of the scan (default 1)");
+  t.number("transient", r.transient, "Model time before the statistics' samples (--from statistics)");
+  t.integer("seed", r.seed, "Seed of the model runs' initial perturbation (--from statistics)");
+  t.integer("scan-points", r.statistics.scan_points, "Points of the log scan of Gamma (--from statistics)");
+}
+
+bool GammaFitRequest::from_statistics() const {
+  if (from != "step" && from != "statistics") throw std::invalid_argument("--from '" + from + "' is not one of step, statistics");
+  return from == "statistics";
 }
 
 fit::StepExperiment GammaFitRequest::experiment() const {
   require_file(file);
+  if (sigma_before == 0.0) throw std::invalid_argument("--sigma-before is required with --from step");
   fit::StepExperiment e;
   e.run.problem.phi = phi;
   e.run.problem.model = model.build();
@@ -68,6 +78,34 @@ fit::StepExperiment GammaFitRequest::experiment() const {
   e.run.problem.plate_mass = plate_mass;
   e.sigma_before = sigma_before;
   return e;
+}
+
+fit::StressRunExperiment GammaFitRequest::statistics_experiment() const {
+  if (seed < 0) throw std::invalid_argument("seed = " + std::to_string(seed) + " must be >= 0");
+  fit::StressRunExperiment e;
+  const fit::StepExperiment step = [&] {
+    GammaFitRequest copy = *this;
+    copy.sigma_before = sigma;  // unused: the run starts in stationary flow at sigma
+    return copy.experiment();
+  }();
+  e.run = step.run;
+  e.run.problem.initial.perturbation.seed = static_cast<std::uint64_t>(seed);
+  e.transient = transient;
+  return e;
+}
+
+fit::GammaFitSettings GammaFitRequest::step_settings() const {
+  fit::GammaFitSettings s = settings;
+  if (gamma_min) s.gamma_min = *gamma_min;
+  if (gamma_max) s.gamma_max = *gamma_max;
+  return s;
+}
+
+fit::GammaStatisticsSettings GammaFitRequest::statistics_settings() const {
+  fit::GammaStatisticsSettings s = statistics;
+  if (gamma_min) s.gamma_min = *gamma_min;
+  if (gamma_max) s.gamma_max = *gamma_max;
+  return s;
 }
 
 }  // namespace rheochaos::options

@@ -86,6 +86,20 @@ fit::StepResponseData read_step_response(const std::filesystem::path& path, doub
   return data;
 }
 
+fit::RateSeriesData read_rate_series(const std::filesystem::path& path, double t_start) {
+  // t and mean_gdot only, so the DEM's two-column series are read too.
+  const io::SeriesColumn column = io::read_series_column(path, "mean_gdot");
+  fit::RateSeriesData data;
+  data.source = path.string();
+  for (std::size_t i = 0; i < column.t.size(); ++i) {
+    if (column.t[i] > t_start) {
+      data.t.push_back(column.t[i]);
+      data.gdot.push_back(column.values[i]);
+    }
+  }
+  return data;
+}
+
 void write_residuals(const std::filesystem::path& path, const std::vector<fit::FlowCurveData>& data,
                      const fit::FlowCurveFit& f) {
   io::CsvWriter csv(path, {"set", "phi", "sigma", "gdot", "gdot_fit", "residual", "jammed"}, io::provenance());

@@ -111,4 +111,35 @@ nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& da
   return j;
 }
 
+nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeriesData& data) {
+  nlohmann::json j;
+  add(j, "gamma", fit.gamma);
+  j["gamma_at_bound"] = fit.gamma.at_bound;
+  j["gamma_profile_lo"] = number_or_null(fit.profile_lo);
+  j["gamma_profile_hi"] = number_or_null(fit.profile_hi);
+  j["chi2"] = number_or_null(fit.chi2);
+  j["chi2_dof"] = number_or_null(fit.chi2_dof);
+  j["dof"] = fit.dof;
+  j["converged"] = fit.converged;
+  j["why"] = fit.why;
+  j["integrations"] = fit.integrations;
+  nlohmann::json statistics = nlohmann::json::array();
+  for (const auto& s : fit.statistics) {
+    statistics.push_back({{"name", s.name}, {"data", number_or_null(s.data)}, {"data_err", number_or_null(s.data_err)},
+                          {"model", number_or_null(s.model)}, {"model_err", number_or_null(s.model_err)},
+                          {"pull", number_or_null(s.pull)}});
+  }
+  j["statistics"] = statistics;
+  std::vector<double> gamma, chi2;
+  for (const auto& p : fit.profile) gamma.push_back(p.gamma), chi2.push_back(p.chi2);
+  j["profile_gamma"] = numbers(gamma);
+  j["profile_chi2"] = numbers(chi2);
+  j["dt"] = number_or_null(fit.dt);
+  j["t"] = numbers(data.t);
+  j["gdot"] = numbers(data.gdot);
+  j["gdot_model"] = numbers(fit.model_gdot);
+  j["warnings"] = fit.warnings;
+  return j;
+}
+
 }  // namespace rheochaos::reports

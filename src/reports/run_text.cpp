@@ -108,4 +108,16 @@ std::string to_text(const fit::GammaFit& r) {
   return out;
 }
 
+std::string to_text(const fit::GammaStatisticsFit& r) {
+  std::string out;
+  append(out, "Gamma = %.6g +- %.2g (profile interval [%.6g, %.6g])%s, chi2/dof = %.4g (dof %zu), %zu integrations\n",
+         r.gamma.value, r.gamma.error, r.profile_lo, r.profile_hi, r.gamma.at_bound ? " at the end of the scan" : "",
+         r.chi2_dof, r.dof, r.integrations);
+  for (const auto& s : r.statistics) {
+    append(out, "  %-10s data %.6g +- %.2g   model %.6g +- %.2g   pull %+.2f\n", s.name.c_str(), s.data, s.data_err,
+           s.model, s.model_err, s.pull);
+  }
+  return out;
+}
+
 }  // namespace rheochaos::reports

@@ -7,6 +7,7 @@
 
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
 #include "rheochaos/fit/step_response.hpp"
 #include "rheochaos/options/model_options.hpp"
 #include "rheochaos/recording/fit_files.hpp"
@@ -31,11 +32,21 @@ void add_flow_curve_fit_options(OptionTable& table, FlowCurveFitRequest& request
 struct GammaFitRequest {
   ModelRequest model;  // Γ is the unknown
   std::string file;
+  std::string from = "step";  // step | statistics
   double phi = 0.7975, sigma_before = 0.0, sigma = 0.0, t_step = 0.0, length = 10.0, plate_mass = 1.0;
-  int points = 65;
+  double transient = 100.0;   // statistics: model time dropped before the samples
+  int points = 65, seed = 1;  // seed: the statistics runs' perturbation
   std::string bc = "walls";
+  std::optional<double> gamma_min, gamma_max;  // each fit's defaults otherwise
   fit::GammaFitSettings settings;
+  fit::GammaStatisticsSettings statistics;
+  // Throws std::invalid_argument for a missing file, an unknown --from, --sigma-before missing
+  // with --from step.
+  [[nodiscard]] bool from_statistics() const;
   [[nodiscard]] fit::StepExperiment experiment() const;
+  [[nodiscard]] fit::StressRunExperiment statistics_experiment() const;
+  [[nodiscard]] fit::GammaFitSettings step_settings() const;
+  [[nodiscard]] fit::GammaStatisticsSettings statistics_settings() const;
 };
 void add_gamma_fit_options(OptionTable& table, GammaFitRequest& request);
 

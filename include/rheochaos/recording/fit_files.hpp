@@ -9,6 +9,7 @@
 #include "rheochaos/fit/flow_curve_data.hpp"
 #include "rheochaos/fit/flow_curve_fit.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
 
 namespace rheochaos::recording {
 
@@ -32,6 +33,11 @@ struct FlowCurveReading {
 // runs; otherwise unit weights). Throws std::invalid_argument naming the file if it cannot be
 // read.
 [[nodiscard]] fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step);
+
+// The mean strain rate of a stress-controlled run (model or DEM time_series.csv) after t_start,
+// for the statistics fit: times as in the file. Throws std::invalid_argument naming the file if
+// it cannot be read.
+[[nodiscard]] fit::RateSeriesData read_rate_series(const std::filesystem::path& path, double t_start);
 
 // residuals.csv: set, phi, sigma, gdot, gdot_fit, residual, jammed — one row per point of every
 // set; a jammed point has its fitted g(σ) as gdot_fit, residual nan and jammed 1.

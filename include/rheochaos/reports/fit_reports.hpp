@@ -14,6 +14,7 @@
 
 #include "rheochaos/fit/flow_curve_fit.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
 #include "rheochaos/fit/model_units.hpp"
 #include "rheochaos/fit/power_law_fit.hpp"
 
@@ -26,5 +27,11 @@ namespace rheochaos::reports {
 // chi2_dof, dof, points, errors_given, converged, why, integrations, t, gdot, gdot_model,
 // residuals, warnings.
 [[nodiscard]] nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& data);
+
+// `rheochaos fit gamma --from statistics --json`: gamma, gamma_err, gamma_at_bound,
+// gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, converged, why, integrations,
+// statistics (one object per statistic used: name, data, data_err, model, model_err, pull),
+// profile_gamma, profile_chi2 (every Γ evaluated), dt, t, gdot, gdot_model, warnings.
+[[nodiscard]] nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeriesData& data);
 
 }  // namespace rheochaos::reports

@@ -9,6 +9,7 @@
 #include "rheochaos/analysis/spectrum_report.hpp"
 #include "rheochaos/analysis/uniform_series.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
 #include "rheochaos/pde/run.hpp"
 #include "rheochaos/recording/pde_recorded_run.hpp"
 #include "rheochaos/reports/spectrum_reports.hpp"
@@ -26,5 +27,6 @@ namespace rheochaos::reports {
 [[nodiscard]] std::string to_text(const analysis::SpectrumReport& report, const analysis::UniformSeries& series,
                                   const analysis::SpectrumSettings& settings, const SeriesSource& source);
 [[nodiscard]] std::string to_text(const fit::GammaFit& fit);
+[[nodiscard]] std::string to_text(const fit::GammaStatisticsFit& fit);
 
 }  // namespace rheochaos::reports

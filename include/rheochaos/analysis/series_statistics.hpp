@@ -1,0 +1,49 @@
+#pragma once
+// The summary statistics of one uniformly sampled series that a fit compares with a model run
+// — mean, standard deviation and dominant angular frequency — each with a batch-means error:
+// the series is cut into consecutive blocks of equal length, the statistic is computed on each,
+// and its error is (standard deviation of the block values)/√blocks. That is the error of the
+// mean for correlated samples (base::block_average); for the standard deviation it is the
+// block-average error of the squared deviations, δs = δ(s²)/(2s); for the frequency, the
+// spread of the blocks' peak frequencies over √blocks, but at least `frequency_accuracy` × the
+// whole series' resolution 2π/T: the refined peak of a windowed line is good to a few
+// hundredths of a resolution (spectral_peaks.hpp), and for a periodic series every block has
+// the same bias, so their spread alone underestimates the error (two phases of one periodic
+// orbit, 57 periods at Δt = 0.1: frequencies 0.0024 resolutions apart, block error 0.0003).
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "rheochaos/analysis/spectrum_report.hpp"
+
+namespace rheochaos::analysis {
+
+struct SeriesStatisticsSettings {
+  std::size_t blocks = 8;            // for the mean and the standard deviation (≥ 2)
+  std::size_t frequency_blocks = 4;  // for the frequency (≥ 2; each ≥ minimum_spectrum_samples)
+  SpectrumSettings spectrum;         // the estimate whose largest peak is the dominant frequency
+  double frequency_accuracy = 0.02;  // the frequency's error floor, in resolutions 2π/T
+};
+
+struct SeriesStatistics {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  double mean = nan, mean_err = nan;
+  double std = nan, std_err = nan;  // population standard deviation about the mean
+  // The largest peak of the whole series' spectrum (nullopt: none, e.g. steady or broad-band);
+  // omega_err is NaN where a block has no peak.
+  std::optional<double> omega;
+  double omega_err = nan;
+  double samples_per_period = std::numeric_limits<double>::infinity();  // 2π/(ω Δt)
+  std::optional<std::string> sampling_warning;  // analysis::check_sampling's, if any
+  std::size_t samples = 0;
+};
+
+// Throws std::invalid_argument (naming the value) for fewer than 2 blocks, a series shorter
+// than frequency_blocks × minimum_spectrum_samples or blocks samples, a non-finite value or
+// dt ≤ 0.
+[[nodiscard]] SeriesStatistics series_statistics(std::span<const double> x, double dt,
+                                                 const SeriesStatisticsSettings& settings = {});
+
+}  // namespace rheochaos::analysis

@@ -1,0 +1,83 @@
+#pragma once
+// Γ from the statistics of a stress-controlled run: the mean and standard deviation of the mean
+// strain rate and the dominant angular frequency of its spectrum (analysis::series_statistics,
+// batch-means errors), compared with the same statistics of model runs (fit::stress_run_rate)
+// sampled exactly as the data are (same Δt, same number of samples, same blocks and spectral
+// estimate, so the estimators' biases cancel):
+//     χ²(Γ) = Σ_k (s_k^data − s_k^model(Γ))² / (e_k,data² + e_k,model²).
+// Γ enters the model only through t = Γt′, y = √Γ y′, so at fixed L the statistics depend on
+// ℓ = L/√Γ and frequencies scale as f(ℓ)/Γ: the frequency is what determines Γ best. Each
+// model run is deterministic (the experiment's perturbation has a fixed seed), but where the
+// model is chaotic χ²(Γ) is not smooth, so the minimisation is derivative-free: a logarithmic
+// scan, then Brent's method (GSL, numerics::find_minimum) on ln Γ between the best scan point's
+// neighbours. The uncertainty is the profile interval where χ² rises by 1 from its minimum
+// (with one parameter, the profile is χ² itself); the scan and every later evaluation are
+// returned as the profile.
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "rheochaos/analysis/series_statistics.hpp"
+#include "rheochaos/fit/flow_curve_fit.hpp"
+#include "rheochaos/fit/stress_run.hpp"
+
+namespace rheochaos::fit {
+
+struct RateSeriesData {
+  std::vector<double> t;     // uniformly spaced, increasing
+  std::vector<double> gdot;  // mean strain rate
+  std::string source;
+  // Throws std::invalid_argument naming the source, row and value: sizes that differ, a NaN or
+  // infinite t or rate, times that do not increase or are not uniformly spaced.
+  void validate() const;
+};
+
+struct GammaStatisticsSettings {
+  double gamma_min = 1e-4, gamma_max = 1.0;  // the scanned range (Γ is not sought outside it)
+  int scan_points = 13;                      // logarithmically spaced, ≥ 3
+  bool use_frequency = true;                 // include the dominant frequency where the data have a peak
+  analysis::SeriesStatisticsSettings statistics;
+  // Relative error floor of every statistic (the integrations' accuracy): an exactly periodic
+  // series can have block errors of zero.
+  double relative_error_floor = 1e-6;
+  double tolerance = 1e-5;  // of Brent's minimum and the profile's ends, in ln Γ
+  int max_iterations = 40;
+};
+
+// One statistic at the fitted Γ.
+struct StatisticComparison {
+  std::string name;  // "mean_gdot", "std_gdot", "omega_peak"
+  double data = 0.0, data_err = 0.0, model = 0.0, model_err = 0.0;
+  double pull = 0.0;  // (data − model)/√(data_err² + model_err²)
+};
+
+struct ProfilePoint {
+  double gamma = 0.0;
+  double chi2 = 0.0;  // +inf where the model run failed
+};
+
+struct GammaStatisticsFit {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  Estimate gamma;             // error: half the profile interval's width in ln Γ, times Γ
+  double profile_lo = nan;    // where χ² = χ²_min + 1 below and above Γ (NaN: not within the scan)
+  double profile_hi = nan;
+  double chi2 = nan, chi2_dof = nan;
+  std::size_t dof = 0;        // statistics used − 1
+  bool converged = false;
+  std::string why;
+  std::vector<StatisticComparison> statistics;  // the ones used, at the fitted Γ
+  analysis::SeriesStatistics data_statistics;
+  std::vector<ProfilePoint> profile;            // every Γ evaluated, in increasing Γ
+  std::size_t integrations = 0;
+  double dt = 0.0;                              // the data's sample interval
+  std::vector<double> model_gdot;               // the model run at the fitted Γ, sampled as the data
+  std::vector<std::string> warnings;
+};
+
+// Throws std::invalid_argument for bad data (RateSeriesData::validate, too short for the
+// statistics' blocks), a bad experiment (StressRunExperiment::validate) or settings.
+[[nodiscard]] GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const StressRunExperiment& experiment,
+                                                      const GammaStatisticsSettings& settings = {});
+
+}  // namespace rheochaos::fit

@@ -1,0 +1,148 @@
+// Γ from the statistics of a stress-controlled run: the summary statistics and their errors,
+// the round trip on the model's own periodic run, the warnings, and bad input refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "rheochaos/analysis/series_statistics.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
+
+using namespace rheochaos::fit;
+
+namespace {
+
+// φ = 0.7975, σ₀ = 0.17 (inside the unstable window), walls, L = 10, 32 nodes: at Γ = 10⁻³ the
+// run is periodic (period 3.51, ⟨γ̇⟩ = 0.050, std 0.0053) after t ≈ 50; one run of 200 time
+// units costs ≈ 0.06 s.
+StressRunExperiment experiment(std::uint64_t seed = 1) {
+  StressRunExperiment e;
+  e.run.problem.drive = rheochaos::base::Drive::constant(0.17);
+  e.run.grid.length = 10.0;
+  e.run.grid.points = 32;
+  e.run.problem.initial.perturbation.seed = seed;
+  e.transient = 100.0;
+  return e;
+}
+
+// The model's own series at Γ from another initial perturbation (seed 2): the same attractor
+// in another phase, as a second experiment would see it.
+RateSeriesData synthetic(double Gamma, const StressRunExperiment& e = experiment(2), std::size_t samples = 1000) {
+  RateSeriesData d;
+  d.source = "synthetic";
+  d.gdot = stress_run_rate(e, Gamma, 0.1, samples);
+  for (std::size_t i = 0; i < samples; ++i) d.t.push_back(100.0 + 0.1 * static_cast<double>(i));
+  return d;
+}
+
+GammaStatisticsSettings narrow_scan(double lo, double hi, int points = 5) {
+  GammaStatisticsSettings s;
+  s.gamma_min = lo;
+  s.gamma_max = hi;
+  s.scan_points = points;
+  return s;
+}
+
+}  // namespace
+
+TEST(SeriesStatistics, SineWaveMeanStdAndFrequencyWithinTheirErrors) {
+  // x = 2 + 0.5 sin(1.3 t + 0.4), 4000 samples at Δt = 0.05: std 0.5/√2, ω = 1.3.
+  std::vector<double> x;
+  for (int i = 0; i < 4000; ++i) x.push_back(2.0 + 0.5 * std::sin(1.3 * 0.05 * i + 0.4));
+  const auto s = rheochaos::analysis::series_statistics(x, 0.05);
+  EXPECT_NEAR(s.mean, 2.0, 3 * s.mean_err + 1e-12);
+  EXPECT_LT(s.mean_err, 0.01);
+  EXPECT_NEAR(s.std, 0.5 / std::numbers::sqrt2, 3 * s.std_err + 1e-12);
+  ASSERT_TRUE(s.omega.has_value());
+  EXPECT_NEAR(*s.omega, 1.3, 3 * s.omega_err);
+  // The floor: 0.02 resolutions of the whole series (2π/200).
+  EXPECT_GE(s.omega_err, 0.02 * 2 * std::numbers::pi / 200.0 * (1 - 1e-9));
+  EXPECT_NEAR(s.samples_per_period, 2 * std::numbers::pi / (1.3 * 0.05), 0.5);
+  EXPECT_THROW((void)rheochaos::analysis::series_statistics(std::span<const double>(x).first(40), 0.05),
+               std::invalid_argument);
+}
+
+TEST(GammaStatisticsFit, RecoversGammaFromTheModelsOwnPeriodicRun) {
+  const auto fit = fit_gamma_statistics(synthetic(1e-3), experiment(1), narrow_scan(5e-4, 2e-3));
+  ASSERT_TRUE(fit.converged) << fit.why;
+  EXPECT_FALSE(fit.gamma.at_bound);
+  ASSERT_EQ(fit.statistics.size(), 3u);
+  EXPECT_EQ(fit.statistics[2].name, "omega_peak");
+  EXPECT_EQ(fit.dof, 2u);
+  // Within the reported error (the profile interval, χ² + 1) and a tight one.
+  EXPECT_LE(fit.profile_lo, 1e-3);
+  EXPECT_GE(fit.profile_hi, 1e-3);
+  EXPECT_NEAR(fit.gamma.value, 1e-3, fit.gamma.error);
+  EXPECT_LT(fit.gamma.error, 1e-5);
+  EXPECT_LT(fit.chi2_dof, 3.0);
+  EXPECT_TRUE(fit.warnings.empty()) << fit.warnings.front();
+  EXPECT_EQ(fit.model_gdot.size(), 1000u);
+  // The profile holds every evaluation, in increasing Γ, and its minimum is the fit.
+  ASSERT_GE(fit.profile.size(), 5u);
+  for (std::size_t k = 1; k < fit.profile.size(); ++k) EXPECT_LT(fit.profile[k - 1].gamma, fit.profile[k].gamma);
+  for (const auto& p : fit.profile) EXPECT_GE(p.chi2, fit.chi2);
+  EXPECT_EQ(fit.integrations, fit.profile.size() + 1);
+}
+
+TEST(GammaStatisticsFit, MinimumAtTheScansEndIsFlaggedAndNotConverged) {
+  const auto fit = fit_gamma_statistics(synthetic(1e-3), experiment(1), narrow_scan(2e-3, 4e-3, 3));
+  EXPECT_FALSE(fit.converged);
+  EXPECT_TRUE(fit.gamma.at_bound);
+  EXPECT_DOUBLE_EQ(fit.gamma.value, 2e-3);
+  bool warned = false;
+  for (const auto& w : fit.warnings) warned = warned || w.find("end of the scanned range") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(GammaStatisticsFit, DataWithoutAPeakLeaveTheFrequencyOutWithAWarning) {
+  // Stable flow at φ = 0.78, σ₀ = 0.3 without a perturbation: a constant series. (With one, the
+  // decaying remnant at t = 100, std/mean 4·10⁻⁸, still shows its damped frequency 0.25.)
+  StressRunExperiment stable = experiment(2);
+  stable.run.problem.phi = 0.78;
+  stable.run.problem.drive = rheochaos::base::Drive::constant(0.3);
+  StressRunExperiment model = stable;
+  stable.run.problem.initial.perturbation.kind = rheochaos::pde::PerturbationKind::none;
+  const auto fit = fit_gamma_statistics(synthetic(1e-2, stable, 256), model, narrow_scan(1e-3, 1e-1, 3));
+  ASSERT_EQ(fit.statistics.size(), 2u);
+  EXPECT_EQ(fit.dof, 1u);
+  bool warned = false;
+  for (const auto& w : fit.warnings) warned = warned || w.find("no peak: the frequency is left out") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(GammaStatisticsFit, RefusesBadDataNamingTheValue) {
+  const auto expect_message = [](const RateSeriesData& d, const std::string& part) {
+    try {
+      (void)fit_gamma_statistics(d, experiment(), narrow_scan(5e-4, 2e-3));
+      ADD_FAILURE() << "no exception for " << part;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  RateSeriesData d;
+  d.source = "run.csv";
+  for (int i = 0; i < 300; ++i) d.t.push_back(0.1 * i), d.gdot.push_back(0.05 + 0.01 * std::sin(0.5 * i));
+  RateSeriesData short_series = d;
+  short_series.t.resize(20);
+  short_series.gdot.resize(20);
+  expect_message(short_series, "20 samples");
+  RateSeriesData with_nan = d;
+  with_nan.gdot[7] = std::nan("");
+  expect_message(with_nan, "nan");
+  RateSeriesData uneven = d;
+  uneven.t[100] += 0.05;
+  expect_message(uneven, "not uniformly sampled");
+  RateSeriesData sizes = d;
+  sizes.gdot.pop_back();
+  expect_message(sizes, "run.csv");
+  // Bad experiments and settings.
+  StressRunExperiment rate = experiment();
+  rate.run.problem.bc = rheochaos::model::BoundaryCondition::periodic_rate;
+  EXPECT_THROW((void)fit_gamma_statistics(d, rate), std::invalid_argument);
+  StressRunExperiment no_transient = experiment();
+  no_transient.transient = 0.0;
+  EXPECT_THROW((void)fit_gamma_statistics(d, no_transient), std::invalid_argument);
+  EXPECT_THROW((void)fit_gamma_statistics(d, experiment(), narrow_scan(2e-3, 1e-3)), std::invalid_argument);
+}

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "rheochaos/fit/step_response.hpp"
+#include "rheochaos/fit/stress_run.hpp"
 #include "rheochaos/io/time_series_writer.hpp"
 #include "rheochaos/model/flow_curve.hpp"
 #include "rheochaos/model/packing_law.hpp"
@@ -262,5 +263,44 @@ TEST(CliFit, GammaFromAStressStepTimeSeries) {
   const auto bad = rheochaos_run("fit gamma " + (dir / "time_series.csv").string() + " --phi 0.81 --sigma-before 0.3 --sigma 0.4");
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
   EXPECT_NE(bad.err.find("no flowing state"), std::string::npos) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFit, GammaFromTheStatisticsOfAStressControlledRun) {
+  // The model's own periodic run (φ = 0.7975, σ₀ = 0.17, walls, L = 10, 32 nodes, Γ = 10⁻³,
+  // perturbation seed 2) from t = 100 to 200 as a time series; the fit's runs use seed 1.
+  const auto dir = temp_dir("fitgammastats");
+  rheochaos::fit::StressRunExperiment e;
+  e.run.problem.drive = rheochaos::base::Drive::constant(0.17);
+  e.run.grid.points = 32;
+  e.run.problem.initial.perturbation.seed = 2;
+  e.transient = 100.0;
+  const auto gdot = rheochaos::fit::stress_run_rate(e, 1e-3, 0.1, 1000);
+  {
+    rheochaos::io::TimeSeriesWriter series(dir / "time_series.csv", {});
+    for (std::size_t i = 0; i < gdot.size(); ++i) {
+      rheochaos::io::TimeSeriesRow row;
+      row.t = 100.0 + 0.1 * static_cast<double>(i);
+      row.mean_gdot = gdot[i];
+      series.write(row);
+    }
+  }
+  const std::string file = (dir / "time_series.csv").string();
+  const std::string experiment = " --sigma 0.17 --length 10 --points 32 --transient 100";
+  const auto j = run_json("fit gamma " + file + " --from statistics" + experiment +
+                          " --gamma-min 5e-4 --gamma-max 2e-3 --scan-points 5");
+  EXPECT_EQ(j.at("converged"), true);
+  EXPECT_NEAR(j.at("gamma").get<double>(), 1e-3, j.at("gamma_err").get<double>());
+  EXPECT_LT(j.at("gamma_err").get<double>(), 1e-5);
+  EXPECT_LT(j.at("chi2_dof").get<double>(), 3.0);
+  EXPECT_EQ(j.at("statistics").size(), 3u);
+  EXPECT_EQ(j.at("gdot_model").size(), 1000u);
+  EXPECT_EQ(j.at("profile_gamma").size(), j.at("profile_chi2").size());
+  const auto unknown = rheochaos_run("fit gamma " + file + " --from spectra" + experiment);
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
+  EXPECT_NE(unknown.err.find("--from 'spectra'"), std::string::npos) << unknown.err;
+  const auto step = rheochaos_run("fit gamma " + file + experiment);  // --from step needs --sigma-before
+  EXPECT_EQ(step.exit_code, 2) << step.err;
+  EXPECT_NE(step.err.find("--sigma-before"), std::string::npos) << step.err;
   std::filesystem::remove_all(dir);
 }

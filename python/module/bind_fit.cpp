@@ -1,5 +1,6 @@
-// rheochaos.fit_flowcurve and rheochaos.fit_gamma: the `fit flowcurve` and `fit gamma` commands
-// (fit::study_flow_curves, fit::fit_gamma_step) on files, read as the CLI reads them
+// rheochaos.fit_flowcurve, rheochaos.fit_gamma and rheochaos.fit_gamma_statistics: the
+// `fit flowcurve` and `fit gamma [--from statistics]` commands (fit::study_flow_curves,
+// fit::fit_gamma_step, fit::fit_gamma_statistics) on files, read as the CLI reads them
 // (recording/fit_files.hpp), or on arrays; the
 // dicts are the commands' --json (reports/fit_reports.hpp).
 #include <pybind11/pybind11.h>
@@ -12,6 +13,7 @@
 #include "numpy_arrays.hpp"
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
+#include "rheochaos/fit/gamma_statistics_fit.hpp"
 #include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "run_spec.hpp"
@@ -133,6 +135,42 @@ void bind_fit(py::module_& m) {
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("gdot_err"),
       py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"));
+
+  m.def(
+      "_fit_gamma_statistics",
+      [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
+         std::optional<InputArray> t, std::optional<InputArray> gdot, double t_start, double transient,
+         double gamma_min, double gamma_max, int scan_points, bool use_frequency) {
+        fit::StressRunExperiment e;
+        e.run = to_run(model, spec);
+        e.transient = transient;
+        fit::RateSeriesData data;
+        if (file) {
+          if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
+          data = recording::read_rate_series(*file, t_start);
+        } else {
+          if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
+          const auto times = values(t, "t"), rates = values(gdot, "gdot");
+          if (rates.size() != times.size()) throw std::invalid_argument("t and gdot differ in length");
+          data.source = "arrays";
+          for (std::size_t i = 0; i < times.size(); ++i) {  // as read_rate_series: the rows after t_start
+            if (times[i] > t_start) data.t.push_back(times[i]), data.gdot.push_back(rates[i]);
+          }
+        }
+        fit::GammaStatisticsSettings settings;
+        settings.gamma_min = gamma_min;
+        settings.gamma_max = gamma_max;
+        settings.scan_points = scan_points;
+        settings.use_frequency = use_frequency;
+        std::optional<fit::GammaStatisticsFit> r;
+        {
+          py::gil_scoped_release release;
+          r = fit::fit_gamma_statistics(data, e, settings);
+        }
+        return to_python(reports::to_json(*r, data));
+      },
+      py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("t_start"),
+      py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("use_frequency"));
 }
 
 }  // namespace rheochaos::python

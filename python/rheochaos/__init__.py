@@ -11,6 +11,7 @@ returns a dict with the fields of the command's ``--json`` output.
     sweep                                   classified runs over a grid (sweep)
     spectrum                                power spectrum of a time series (spectrum)
     fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
+    fit_gamma_statistics                    Gamma from a stress-controlled run (fit gamma --from statistics)
     dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
 
 Runs return their series and states as NumPy arrays too, take ``observer`` callables, release
@@ -473,6 +474,41 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
     return result
 
 
+def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot: Any = None, t_start: float = 0.0,
+                         transient: float = 100.0, phi: float = 0.7975, bc: str = "walls", length: float = 10.0,
+                         points: int = 65, plate_mass: float = 1.0, seed: int = 1, gamma_min: float = 1e-4,
+                         gamma_max: float = 1.0, scan_points: int = 13, use_frequency: bool = True,
+                         **model_kwargs: Any) -> dict:
+    """Fits Gamma to the statistics of a stress-controlled run at ``sigma`` (mean and standard
+    deviation of the mean strain rate, dominant frequency of its spectrum), as
+    ``rheochaos fit gamma --from statistics --json``: gamma, gamma_err, gamma_at_bound,
+    gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, converged, why, integrations,
+    statistics (name, data, data_err, model, model_err, pull), profile_gamma, profile_chi2, dt,
+    t, gdot, gdot_model, warnings.
+
+    ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled), or arrays ``t``,
+    ``gdot``; rows up to ``t_start`` are dropped. The model runs: ``phi``, ``bc``, ``length``,
+    ``points``, ``plate_mass``, the perturbation ``seed`` and the model keyword arguments
+    (except gamma), sampled as the data from ``transient`` on; Gamma is scanned over
+    [``gamma_min``, ``gamma_max``] with ``scan_points`` points, then refined by Brent's method.
+    Raises ValueError for bad input, FitError (with ``.result``) when the fit does not converge
+    (e.g. its minimum is at the end of the scan).
+    """
+    import numpy as np
+
+    if "gamma" in model_kwargs:
+        raise TypeError("fit_gamma_statistics fits gamma: it takes no gamma argument")
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, length=length, points=points, plate_mass=plate_mass, seed=seed)
+    file = None if data is None else os.fspath(data)
+    arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot)]
+    result = _core._fit_gamma_statistics(model_spec, spec, file, *arrays, t_start, transient, gamma_min, gamma_max,
+                                         scan_points, use_frequency)
+    if not result["converged"]:
+        raise FitError("the Gamma fit did not converge: " + result["why"], result)
+    return result
+
+
 _DEM_DOC = """    System (None: the command's default): ``particles`` [2000] disks of diameters 0.7, 0.8,
     0.9, 1 at packing fraction ``phi`` [0.8] from ``seed`` [1], or the configuration file
     ``input``; contacts ``k`` [1], ``eta`` [1] (normal and tangential), ``mu`` [2],
@@ -727,6 +763,6 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
-           "fit_flowcurve", "fit_gamma", "FitError",
+           "fit_flowcurve", "fit_gamma", "fit_gamma_statistics", "FitError",
            "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "dem_export_lammps",
            "dem_lammps_thermo", "sweep"]

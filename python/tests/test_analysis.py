@@ -159,6 +159,26 @@ def test_fit_gamma_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
     assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-9)
 
 
+def test_fit_gamma_statistics_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
+    """The model's own periodic run (phi 0.7975, sigma 0.17, L 10, 32 nodes, Gamma 1e-3, seed 2)
+    from t = 100 to 200, fitted with seed-1 runs."""
+    run = rheochaos.integrate(sigma=0.17, points=32, seed=2, gamma=1e-3, t_end=200, output_interval=0.1,
+                              output=tmp_path / "run")
+    series = tmp_path / "run" / "time_series.csv"
+    kw = dict(sigma=0.17, points=32, t_start=100, gamma_min=5e-4, gamma_max=2e-3, scan_points=5)
+    py = rheochaos.fit_gamma_statistics(series, **kw)
+    ref = cli("fit", "gamma", str(series), "--from", "statistics", "--sigma", "0.17", "--points", "32", "--t-step", "100",
+              "--gamma-min", "5e-4", "--gamma-max", "2e-3", "--scan-points", "5")
+    assert_same(*cli_fields(py, ref), rel=1e-9)
+    assert py["gamma"] == pytest.approx(1e-3, abs=2 * py["gamma_err"])
+    arrays = rheochaos.fit_gamma_statistics(t=run["series"]["t"], gdot=run["series"]["mean_gdot"], **kw)
+    assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-6)
+    with pytest.raises(ValueError, match="samples"):
+        rheochaos.fit_gamma_statistics(t=np.arange(20.0), gdot=np.ones(20), sigma=0.17)
+    with pytest.raises(TypeError):
+        rheochaos.fit_gamma_statistics(t=np.arange(20.0), gdot=np.ones(20), sigma=0.17, gamma=0.1)
+
+
 def test_fit_gamma_bad_input():
     t = np.linspace(0.01, 0.3, 30)
     with pytest.raises(ValueError, match="flowing"):

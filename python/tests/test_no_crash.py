@@ -25,6 +25,7 @@ BASES = {
     "classify": "dict(points=20, transient=1.0, t_max=2.0, t_min=1.0, observer=stop)",
     "fit_flowcurve": "dict(curves=[dict(sigma=np.geomspace(0.01, 1, 8), gdot=np.geomspace(0.1, 1, 8))])",
     "fit_gamma": "dict(t=np.linspace(0.01, 0.1, 8), gdot=np.full(8, 0.2), sigma_before=0.3, sigma=0.4, phi=0.78, length=1.0, points=9)",
+    "fit_gamma_statistics": "dict(t=np.arange(64.0), gdot=np.full(64, 0.2), sigma=0.3, phi=0.78, length=1.0, points=9, transient=1.0, gamma_min=0.01, gamma_max=0.1, scan_points=3)",
     "dem_collide": "dict(steps_per_contact=200.0)",
     "dem_particles": "dict(checkpoint='missing')",
     "dem_export_lammps": "dict(output='deck', particles=60, strain=0.01)",

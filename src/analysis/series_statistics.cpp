@@ -48,11 +48,14 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
   for (std::size_t b = 0; b < settings.frequency_blocks; ++b) {
     const SpectrumReport part = analyse_spectrum(x.subspan(b * per, per), dt, settings.spectrum);
     if (part.stationary || part.peaks.peaks.empty()) return s;  // omega_err stays NaN
-    // The block's peak nearest the whole series' (not its largest: that may be a harmonic).
+    // The block's peak nearest the whole series' (not its largest: that may be a harmonic);
+    // farther than the block's resolution, the block does not show it (a noise maximum of the
+    // raw periodogram, found anywhere).
     double nearest = part.peaks.peaks.front().omega;
     for (const Peak& p : part.peaks.peaks) {
       if (std::abs(p.omega - *s.omega) < std::abs(nearest - *s.omega)) nearest = p.omega;
     }
+    if (std::abs(nearest - *s.omega) > part.spectrum.resolution) return s;
     blocks.add(nearest);
   }
   s.omega_err = std::max(std::sqrt(blocks.sample_variance() / static_cast<double>(settings.frequency_blocks)),

@@ -109,8 +109,8 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
     fit.warnings.push_back("the data's spectrum has no peak: the frequency is left out, Gamma rests on the mean and standard deviation");
   } else if (with_frequency && !std::isfinite(observed.omega_err)) {
     with_frequency = false;
-    fit.warnings.push_back("not every block of the data shows the peak at omega = " + base::format_value(*observed.omega) +
-                           ": no error for the frequency, which is left out");
+    fit.warnings.push_back("the data's largest spectral maximum, omega = " + base::format_value(*observed.omega) +
+                           ", is not in every block of the series (noise, not an oscillation): the frequency is left out");
   } else if (with_frequency && observed.samples_per_period < analysis::recommended_samples_per_period) {
     fit.warnings.push_back("the data sample the dominant period 2 pi/omega = " + base::format_value(2.0 * std::numbers::pi / *observed.omega) +
                            " only " + base::format_value(observed.samples_per_period) + " times (recommended " +

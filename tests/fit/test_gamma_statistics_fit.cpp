@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -62,6 +63,20 @@ TEST(SeriesStatistics, SineWaveMeanStdAndFrequencyWithinTheirErrors) {
   EXPECT_NEAR(s.samples_per_period, 2 * std::numbers::pi / (1.3 * 0.05), 0.5);
   EXPECT_THROW((void)rheochaos::analysis::series_statistics(std::span<const double>(x).first(40), 0.05),
                std::invalid_argument);
+}
+
+TEST(SeriesStatistics, NoiseMaximaAreNotAFrequency) {
+  // White noise: the raw periodogram has maxima of prominence > 10 somewhere, but the blocks
+  // do not share them, so there is no frequency with an error.
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.05, 0.01);
+  for (int trial = 0; trial < 5; ++trial) {
+    std::vector<double> x(8192);
+    for (double& v : x) v = normal(rng);
+    const auto s = rheochaos::analysis::series_statistics(x, 1.0);
+    EXPECT_TRUE(!s.omega || std::isnan(s.omega_err)) << trial << ": omega " << *s.omega << " +- " << s.omega_err;
+    EXPECT_NEAR(s.std, 0.01, 5 * s.std_err);
+  }
 }
 
 TEST(GammaStatisticsFit, RecoversGammaFromTheModelsOwnPeriodicRun) {

@@ -32,7 +32,8 @@ struct SeriesStatistics {
   double mean = nan, mean_err = nan;
   double std = nan, std_err = nan;  // population standard deviation about the mean
   // The largest peak of the whole series' spectrum (nullopt: none, e.g. steady or broad-band);
-  // omega_err is NaN where a block has no peak.
+  // omega_err is NaN where a block has no peak within its resolution 2π/T_block of omega (the
+  // raw periodogram of noise has maxima anywhere: such a peak is not the signal's).
   std::optional<double> omega;
   double omega_err = nan;
   double samples_per_period = std::numeric_limits<double>::infinity();  // 2π/(ω Δt)

@@ -103,7 +103,6 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
     throw std::invalid_argument((data.source.empty() ? std::string("rate series") : data.source) + ": " + e.what());
   }
   const auto& observed = fit.data_statistics;
-  if (observed.sampling_warning) fit.warnings.push_back("the data: " + *observed.sampling_warning);
   bool with_frequency = settings.use_frequency && observed.omega.has_value();
   if (settings.use_frequency && !observed.omega) {
     fit.warnings.push_back("the data's spectrum has no peak: the frequency is left out, Gamma rests on the mean and standard deviation");
@@ -117,6 +116,8 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
                            base::format_value(analysis::recommended_samples_per_period) + "): the frequency may be aliased");
   }
 
+  // The sampling check is about the frequency: silent where it is not used.
+  if (with_frequency && observed.sampling_warning) fit.warnings.push_back("the data: " + *observed.sampling_warning);
   Objective objective{data, experiment, settings, observed, with_frequency, dt, {}};
   const double lo = std::log(settings.gamma_min), hi = std::log(settings.gamma_max);
   std::vector<double> scan;
@@ -162,29 +163,30 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
 
   if (std::isfinite(fit.chi2)) {
     // The profile interval: from the minimum outwards to the first evaluated point where χ²
-    // exceeds χ²_min + 1, then Brent's root on that bracket.
-    const double target = fit.chi2 + 1.0;
+    // exceeds χ²_min + Δ, then Brent's root on that bracket. Δ = 1, or χ²/dof where that is
+    // larger (the model does not describe the data within their errors: the errors are scaled
+    // by √(χ²/dof), as for a least-squares fit without data errors).
+    fit.delta_chi2 = fit.dof > 0 && fit.chi2_dof > 1.0 ? fit.chi2_dof : 1.0;
+    const double target = fit.chi2 + fit.delta_chi2;
     const auto rise = [&](double x) { return objective.chi2(x) - target; };
     double lo_x = GammaStatisticsFit::nan, hi_x = GammaStatisticsFit::nan;
+    const std::string delta_text = fit.delta_chi2 > 1.0 ? "chi2/dof = " + base::format_value(fit.delta_chi2) : "1";
     for (const int side : {-1, 1}) {
       std::vector<double> xs;
       for (const auto& [x, e] : objective.evaluations) xs.push_back(x);
-      auto it = std::find(xs.begin(), xs.end(), x_hat);
+      if (side < 0) std::reverse(xs.begin(), xs.end());
+      auto it = std::next(std::find(xs.begin(), xs.end(), x_hat));
       double inner = x_hat;
       std::optional<double> outer;
-      if (side < 0) {
-        for (auto r = std::make_reverse_iterator(it); r != xs.rend(); ++r) {
-          if (rise(*r) > 0.0) { outer = *r; break; }
-          inner = *r;
+      for (; it != xs.end(); ++it) {
+        if (rise(*it) > 0.0) {
+          outer = *it;
+          break;
         }
-      } else {
-        for (auto f = std::next(it); f != xs.end(); ++f) {
-          if (rise(*f) > 0.0) { outer = *f; break; }
-          inner = *f;
-        }
+        inner = *it;
       }
       if (!outer) {
-        fit.warnings.push_back(std::string("chi2 does not rise by 1 ") + (side < 0 ? "below" : "above") +
+        fit.warnings.push_back("chi2 does not rise by " + delta_text + (side < 0 ? " below" : " above") +
                                " Gamma within the scan: no " + (side < 0 ? "lower" : "upper") + " end of the interval");
         continue;
       }
@@ -192,9 +194,24 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
       // the runs' sampling noise (~0.01 near the ends in the round trip), which a tighter root
       // chases without gain.
       const double accuracy = std::max(settings.tolerance, 0.01 * std::abs(inner - x_hat));
-      const double root = numerics::find_root(rise, std::min(inner, *outer), std::max(inner, *outer),
-                                              numerics::Tolerance{accuracy, 0.0, 60});
+      double root = numerics::find_root(rise, std::min(inner, *outer), std::max(inner, *outer),
+                                        numerics::Tolerance{accuracy, 0.0, 60});
+      // A rugged χ² (chaotic runs, or a model at the edge of a regime) can fall below the
+      // target again farther out: the set below it is then no interval, and its outermost
+      // evaluated point is the end.
+      std::vector<double> all;
+      for (const auto& [x, e] : objective.evaluations) all.push_back(x);
+      for (double x : all) {
+        if ((x - root) * side > 0.0 && rise(x) <= 0.0) {
+          root = x;
+          fit.rugged = true;
+        }
+      }
       (side < 0 ? lo_x : hi_x) = root;
+    }
+    if (fit.rugged) {
+      fit.warnings.push_back("chi2 is rugged: it falls below chi2_min + " + delta_text +
+                             " again away from the minimum; the interval spans the outermost such evaluation");
     }
     if (std::isfinite(lo_x)) fit.profile_lo = std::exp(lo_x);
     if (std::isfinite(hi_x)) fit.profile_hi = std::exp(hi_x);
@@ -202,6 +219,11 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
       fit.gamma.error = fit.gamma.value * 0.5 * (hi_x - lo_x);
     } else if (std::isfinite(lo_x) || std::isfinite(hi_x)) {
       fit.gamma.error = fit.gamma.value * std::abs((std::isfinite(lo_x) ? lo_x : hi_x) - x_hat);
+    }
+    double scan_max = -inf;
+    for (double x : scan) scan_max = std::max(scan_max, objective.chi2(x));
+    if (scan_max - fit.chi2 < fit.delta_chi2) {
+      fit.warnings.push_back("chi2 changes by less than " + delta_text + " over the whole scan: the statistics do not determine Gamma");
     }
     fit.model_gdot = stress_run_rate(experiment, fit.gamma.value, dt, data.gdot.size());
   }

@@ -99,6 +99,26 @@ TEST(GammaStatisticsFit, RecoversGammaFromTheModelsOwnPeriodicRun) {
   for (std::size_t k = 1; k < fit.profile.size(); ++k) EXPECT_LT(fit.profile[k - 1].gamma, fit.profile[k].gamma);
   for (const auto& p : fit.profile) EXPECT_GE(p.chi2, fit.chi2);
   EXPECT_EQ(fit.integrations, fit.profile.size() + 1);
+  EXPECT_EQ(fit.delta_chi2, 1.0);
+  EXPECT_FALSE(fit.rugged);
+}
+
+TEST(GammaStatisticsFit, AModelThatMissesTheDataScalesTheIntervalByChi2PerDof) {
+  // The same run with every rate 3 % higher: the frequency still says Γ = 10⁻³, the mean and
+  // the standard deviation cannot follow (pulls ≈ 6 and 5), so χ²/dof ≫ 1 and the interval is
+  // where χ² rises by χ²/dof.
+  RateSeriesData d = synthetic(1e-3);
+  for (double& g : d.gdot) g *= 1.03;
+  const auto fit = fit_gamma_statistics(d, experiment(1), narrow_scan(5e-4, 2e-3));
+  ASSERT_TRUE(fit.converged) << fit.why;
+  EXPECT_GT(fit.chi2_dof, 10.0);
+  EXPECT_DOUBLE_EQ(fit.delta_chi2, fit.chi2_dof);
+  EXPECT_LE(fit.profile_lo, fit.gamma.value);
+  EXPECT_GE(fit.profile_hi, fit.gamma.value);
+  EXPECT_GT(fit.gamma.error, 5e-6);  // the unscaled interval of the round trip: 2.2e-6
+  bool warned = false;
+  for (const auto& w : fit.warnings) warned = warned || w.find("do not describe the data") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 TEST(GammaStatisticsFit, MinimumAtTheScansEndIsFlaggedAndNotConverged) {

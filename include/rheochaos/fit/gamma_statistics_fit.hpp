@@ -10,9 +10,11 @@
 // model run is deterministic (the experiment's perturbation has a fixed seed), but where the
 // model is chaotic χ²(Γ) is not smooth, so the minimisation is derivative-free: a logarithmic
 // scan, then Brent's method (GSL, numerics::find_minimum) on ln Γ between the best scan point's
-// neighbours. The uncertainty is the profile interval where χ² rises by 1 from its minimum
-// (with one parameter, the profile is χ² itself); the scan and every later evaluation are
-// returned as the profile.
+// neighbours. The uncertainty is the profile interval where χ² rises by Δ = 1 from its minimum
+// (with one parameter, the profile is χ² itself) — by Δ = χ²/dof where that exceeds 1, i.e.
+// errors scaled by √(χ²/dof) when the model does not describe the data within their errors —
+// extended to the outermost evaluation below χ²_min + Δ where χ² is rugged; the scan and every
+// later evaluation are returned as the profile.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -60,8 +62,10 @@ struct ProfilePoint {
 struct GammaStatisticsFit {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   Estimate gamma;             // error: half the profile interval's width in ln Γ, times Γ
-  double profile_lo = nan;    // where χ² = χ²_min + 1 below and above Γ (NaN: not within the scan)
+  double profile_lo = nan;    // where χ² = χ²_min + Δ below and above Γ (NaN: not within the scan)
   double profile_hi = nan;
+  double delta_chi2 = 1.0;    // the rise that defines the interval: 1, or χ²/dof where larger
+  bool rugged = false;        // χ² fell below χ²_min + Δ again beyond a first crossing
   double chi2 = nan, chi2_dof = nan;
   std::size_t dof = 0;        // statistics used − 1
   bool converged = false;

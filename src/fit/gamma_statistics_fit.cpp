@@ -25,9 +25,9 @@ struct Evaluation {
   std::string failure;  // non-empty: the model run failed
 };
 
-double combined(double a, double b, double value, double floor) {
+double combined(double a, double b, double value, double floor, double absolute_floor) {
   const double e = std::sqrt(a * a + (std::isfinite(b) ? b * b : 0.0));
-  return std::max(e, floor * std::abs(value));
+  return std::max({e, floor * std::abs(value), absolute_floor});
 }
 
 // χ²(ln Γ) with every evaluation kept (the profile).
@@ -51,13 +51,17 @@ struct Objective {
       return evaluations.emplace(x, std::move(e)).first->second;
     }
     const double floor = settings.relative_error_floor;
-    const auto term = [&](std::string name, double d, double de, double m, double me) {
+    const auto term = [&](std::string name, double d, double de, double m, double me, double absolute_floor = 0.0) {
       StatisticComparison c{std::move(name), d, de, m, std::isfinite(me) ? me : 0.0, 0.0};
-      c.pull = (d - m) / combined(de, me, d, floor);
+      c.pull = (d - m) / combined(de, me, d, floor, absolute_floor);
       e.terms.push_back(c);
     };
     term("mean_gdot", observed.mean, observed.mean_err, e.model.mean, e.model.mean_err);
-    term("std_gdot", observed.std, observed.std_err, e.model.std, e.model.std_err);
+    // A standard deviation below stationary_tolerance × |mean| is a constant series to
+    // round-off (analysis::analyse_spectrum): a steady run's remnant of its perturbation
+    // (std ~10⁻⁹ after the transient) is no statistic to match, nor is a steady series' 0.
+    term("std_gdot", observed.std, observed.std_err, e.model.std, e.model.std_err,
+         settings.statistics.spectrum.stationary_tolerance * std::abs(observed.mean));
     // No peak in the model's run (steady flow, or broad-band): its frequency counts as 0, so a
     // Γ without oscillation is as far from oscillating data as their frequency is from 0.
     if (with_frequency) term("omega_peak", *observed.omega, observed.omega_err, e.model.omega.value_or(0.0), e.model.omega_err);
@@ -222,8 +226,9 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
     }
     double scan_max = -inf;
     for (double x : scan) scan_max = std::max(scan_max, objective.chi2(x));
-    if (scan_max - fit.chi2 < fit.delta_chi2) {
-      fit.warnings.push_back("chi2 changes by less than " + delta_text + " over the whole scan: the statistics do not determine Gamma");
+    if (scan_max - fit.chi2 < fit.delta_chi2) {  // a minimum of a flat χ² is noise, not a fit
+      fit.converged = false;
+      fit.why = "the statistics do not determine Gamma: chi2 changes by less than " + delta_text + " over the whole scan";
     }
     fit.model_gdot = stress_run_rate(experiment, fit.gamma.value, dt, data.gdot.size());
   }

@@ -132,16 +132,22 @@ TEST(GammaStatisticsFit, MinimumAtTheScansEndIsFlaggedAndNotConverged) {
 }
 
 TEST(GammaStatisticsFit, DataWithoutAPeakLeaveTheFrequencyOutWithAWarning) {
-  // Stable flow at φ = 0.78, σ₀ = 0.3 without a perturbation: a constant series. (With one, the
-  // decaying remnant at t = 100, std/mean 4·10⁻⁸, still shows its damped frequency 0.25.)
+  // Stable flow at φ = 0.78, σ₀ = 0.3 without a perturbation: a constant series, in the data
+  // and in the model at every Γ. (With one, the decaying remnant at t = 100, std/mean 1–4·10⁻⁸
+  // — the slowest diffusive mode decays at ≈ 1/L² — still shows its damped frequency 0.25 and
+  // makes the model's std depend on Γ.)
   StressRunExperiment stable = experiment(2);
   stable.run.problem.phi = 0.78;
   stable.run.problem.drive = rheochaos::base::Drive::constant(0.3);
-  StressRunExperiment model = stable;
   stable.run.problem.initial.perturbation.kind = rheochaos::pde::PerturbationKind::none;
+  const StressRunExperiment& model = stable;
   const auto fit = fit_gamma_statistics(synthetic(1e-2, stable, 256), model, narrow_scan(1e-3, 1e-1, 3));
   ASSERT_EQ(fit.statistics.size(), 2u);
   EXPECT_EQ(fit.dof, 1u);
+  // The model's mean is γ̇(σ₀) and its std 0 whatever Γ, so nothing determines Γ and the fit
+  // says so rather than report the flat χ²'s minimum.
+  EXPECT_FALSE(fit.converged);
+  EXPECT_NE(fit.why.find("do not determine Gamma"), std::string::npos) << fit.why;
   bool warned = false;
   for (const auto& w : fit.warnings) warned = warned || w.find("no peak: the frequency is left out") != std::string::npos;
   EXPECT_TRUE(warned);

@@ -17,7 +17,7 @@
 # landmarks, not line for line. The nonlinear counterpart — each (φ, σ₀) integrated and its
 # long-time behaviour classified (`rheochaos sweep`) — is read from the committed 16 × 16 map in
 # `data/sweep/` (5 min 56 s on two loaded cores; L = 10, 128 points, fd2, Γ = 10⁻³, `braked`
-# relaxation, at most 20 000 steps per run; its README gives the command) at both sizes: the
+# relaxation with the sharp brake — `brake_width=0`, the default when it was computed —, at most 20 000 steps per run; its README gives the command) at both sizes: the
 # notebook re-opens it with `rheochaos.sweep(..., resume=True)` in a scratch copy, which checks
 # that the settings stated here are the sweep's own (another fingerprint is refused) and
 # computes nothing.
@@ -87,7 +87,7 @@ get_ipython().run_line_magic("matplotlib", "inline")  # the script, too, selecte
 scratch = tempfile.mkdtemp(prefix="rheochaos-03-")
 shutil.copy("../data/sweep/sweep.csv", scratch)
 swept = rheochaos.sweep(x="phi:0.79:0.818:16", y="sigma:1e-3:1:16:log", length=10, points=128, gamma=1e-3,
-                        scheme="fd2", max_steps=20000, threads=1, output=scratch, resume=True)
+                        scheme="fd2", max_steps=20000, brake_width=0, threads=1, output=scratch, resume=True)
 print(f"{swept['resumed']} rows read, {swept['computed']} computed; classes: {swept['classes']}")
 rows = swept["rows"]
 shutil.rmtree(scratch)

@@ -104,10 +104,10 @@ std::optional<std::string> stored_run_options(const model::ModelSpec& model, con
                                     {"atol", s.atol}, {"max-step", s.max_step}, {"t-end", s.t_end},
                                     {"output-interval", s.output_interval}, {"b", model.b}, {"c", model.c},
                                     {"gamma", model.Gamma}, {"a-c", model.a_c}, {"phi-c", model.phi_c},
-                                    {"phi-sigma", model.phi_sigma}, {"phi-eta", model.phi_eta}, {"beta", model.beta},
-                                    {"brake-width", model.brake_width}}) {
+                                    {"phi-sigma", model.phi_sigma}, {"phi-eta", model.phi_eta}, {"beta", model.beta}}) {
     number(name, value);
   }
+  if (model.brake_width) number("brake-width", *model.brake_width);
   if (!std::isnan(s.rate)) number("rate", s.rate);
   if (model.a) number("a", *model.a);
   for (const auto& [name, value] : {std::pair{"bc", s.bc}, {"initial", s.initial}, {"perturbation", s.perturbation},

@@ -28,7 +28,7 @@ Model keyword arguments, accepted by every function that uses the model (default
     law_table                       table law: path of a file of (phi, a) rows
     negative_stress ['odd'] | 'reject'
     relaxation ['braked'] | 'absolute' | 'literal' | 'positive'
-    brake_width [0]                 braked: width of its rounded corners (0: sharp)
+    brake_width [1e-4]              braked: width of its rounded corners (0: sharp)
 Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations

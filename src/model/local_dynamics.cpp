@@ -14,7 +14,7 @@ LocalDynamics::LocalDynamics(FlowCurve fc, double Gamma, RelaxationRate relaxati
 }
 
 LocalDynamics LocalDynamics::at(const ModelParameters& p, double phi) {
-  return {p.flow_curve(phi), p.Gamma, p.relaxation_rate, p.brake_width};
+  return {p.flow_curve(phi), p.Gamma, p.relaxation_rate, p.effective_brake_width()};
 }
 
 LocalSensitivities LocalDynamics::parameter_derivatives(double s, double w) const {

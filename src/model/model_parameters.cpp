@@ -15,7 +15,7 @@ void ModelParameters::validate() const {
   if (!packing_law) throw std::invalid_argument("no a(phi) law given");
   FlowCurve{0.0, b, c, negative_stress}.validate();
   base::require_positive("Gamma", Gamma);
-  validate_brake_width(relaxation_rate, brake_width);
+  base::require_non_negative("brake width", brake_width);  // the other rates ignore it
 }
 
 void validate_brake_width(RelaxationRate rate, double width) {
@@ -32,7 +32,7 @@ std::string ModelParameters::description() const {
   out << "b=" << b << ", c=" << c << ", Gamma=" << Gamma << ", a(phi): " << packing_law->description()
       << ", negative stress: " << to_string(negative_stress)
       << ", relaxation rate: " << to_string(relaxation_rate);
-  if (brake_width > 0) out << ", brake width: " << brake_width;
+  if (effective_brake_width() > 0) out << ", brake width: " << brake_width;
   return out.str();
 }
 

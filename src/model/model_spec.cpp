@@ -29,7 +29,12 @@ ModelParameters ModelSpec::build() const {
   p.Gamma = Gamma;
   p.negative_stress = parse_negative_stress(negative_stress);
   p.relaxation_rate = parse_relaxation_rate(relaxation);
-  p.brake_width = brake_width;
+  if (brake_width) {
+    validate_brake_width(p.relaxation_rate, *brake_width);
+    p.brake_width = *brake_width;
+  } else if (p.relaxation_rate != RelaxationRate::braked) {
+    p.brake_width = 0.0;
+  }
   FlowCurve{0.0, b, c}.validate();
   const std::string kind = law.empty() ? (a ? "constant" : "power") : law;
   if (a && kind != "constant") {

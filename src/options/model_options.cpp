@@ -29,8 +29,8 @@ void add_model_options(OptionTable& t, ModelRequest& r, bool with_gamma) {
          "braked (literal, but |gdot|/Gamma where gdot < 0 and w > b sigma: backward flow is always braked)",
          relaxations);
   t.number("brake-width", s.brake_width,
-           "braked: round its corners over this width in gdot and w - b sigma (0: sharp; > 0 makes the tangent "
-           "equations smooth, for Lyapunov exponents)");
+           "braked: round its corners over this width in gdot and w - b sigma (default 1e-4; 0: sharp, whose "
+           "kinks make Lyapunov exponents costly and biased)");
 }
 
 model::ModelParameters ModelRequest::build() const {

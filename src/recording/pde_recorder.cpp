@@ -73,8 +73,9 @@ io::Metadata run_parameters(const pde::Run& run) {
                    {"seed", std::to_string(perturbation.seed)},
                    {"mode", std::to_string(perturbation.mode)},
                    {"initial", initial_text(p.initial)}};
-  // Only where set, so that the files and fingerprints of runs with the sharp brake stay as they were.
-  if (m.brake_width > 0) out.emplace_back("brake_width", format_value(m.brake_width));
+  // Only where used, so that the files and fingerprints of runs with the sharp brake (and the
+  // other rates) stay as they were.
+  if (m.effective_brake_width() > 0) out.emplace_back("brake_width", format_value(m.brake_width));
   if (!run.output.times.empty()) {
     io::Metadata times;
     for (std::size_t i = 0; i < run.output.times.size(); ++i) {

@@ -88,7 +88,7 @@ PhaseBoundaries phase_boundaries(const model::ModelParameters& p, double phi,
   if (finite && out.time_dependent) {
     const double k_min = lowest_wavenumber(finite->bc, finite->length, finite->plate_mass);
     out.time_dependent_finite =
-        finite_size_window(model::LocalDynamics(fc, p.Gamma, p.relaxation_rate, p.brake_width),
+        finite_size_window(model::LocalDynamics(fc, p.Gamma, p.relaxation_rate, p.effective_brake_width()),
                            *out.time_dependent, k_min);
   }
   return out;

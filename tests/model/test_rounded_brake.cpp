@@ -149,3 +149,24 @@ TEST(RoundedBrake, RejectsBadWidths) {
     EXPECT_NE(std::string(e.what()).find("brake width 1e-04"), std::string::npos) << e.what();
   }
 }
+
+TEST(RoundedBrake, IsTheDefaultForBrakedAndIgnoredByTheOtherRates) {
+  ModelSpec spec;  // width unset
+  const ModelParameters braked_default = spec.build();
+  EXPECT_EQ(braked_default.relaxation_rate, RelaxationRate::braked);
+  EXPECT_DOUBLE_EQ(LocalDynamics::at(braked_default, 0.7975).brake_width(), default_brake_width);
+  EXPECT_NE(braked_default.description().find("brake width"), std::string::npos);
+  spec.brake_width = 0.0;  // the sharp brake, stated
+  EXPECT_DOUBLE_EQ(LocalDynamics::at(spec.build(), 0.7975).brake_width(), 0.0);
+  spec.brake_width.reset();
+  spec.relaxation = "positive";  // the default width is not "given", so no error
+  const ModelParameters positive = spec.build();
+  EXPECT_DOUBLE_EQ(LocalDynamics::at(positive, 0.7975).brake_width(), 0.0);
+  EXPECT_EQ(positive.description().find("brake width"), std::string::npos);
+  // Parameters set in C++ keep the default width when the rate changes; only braked uses it.
+  ModelParameters p;
+  p.relaxation_rate = RelaxationRate::absolute;
+  EXPECT_NO_THROW(p.validate());
+  EXPECT_DOUBLE_EQ(p.effective_brake_width(), 0.0);
+  EXPECT_DOUBLE_EQ(LocalDynamics::at(p, 0.7975).brake_width(), 0.0);
+}

@@ -23,6 +23,12 @@ enum class RelaxationRate {
 inline constexpr RelaxationRate all_relaxation_rates[] = {RelaxationRate::literal, RelaxationRate::absolute,
                                                           RelaxationRate::positive, RelaxationRate::braked};
 
+// braked's default corner width. The sharp brake (0) makes the tangent equations' Jacobian
+// jump at every kink crossing: at default tolerances its λ₁ came out ~7 % high (0.593 against
+// 0.554 at 10× tighter tolerances) and cost 2–4× more; ε = 10⁻⁴ gave 0.529/0.530 at both
+// tolerances (README, "Relaxation rates"). It changes γ̇ only where γ̇ < ε and w − bσ > −ε.
+inline constexpr double default_brake_width = 1e-4;
+
 struct ModelParameters {
   std::shared_ptr<const PackingLaw> packing_law =
       std::make_shared<PowerLawPacking>(PowerLawPacking::paper_default());
@@ -31,13 +37,19 @@ struct ModelParameters {
   double Gamma = 1e-3;  // τ = Γ/γ̇: relaxation strain of the microstructure
   NegativeStress negative_stress = NegativeStress::odd_extension;
   RelaxationRate relaxation_rate = RelaxationRate::braked;
-  double brake_width = 0.0;  // braked only: width in γ̇ and w − bσ of its rounded corners (local_dynamics.hpp)
+  // braked only (the other rates ignore it): width in γ̇ and w − bσ of its rounded corners
+  // (local_dynamics.hpp); 0 is the sharp brake.
+  double brake_width = default_brake_width;
 
   // The flow curve at packing fraction φ (throws if φ is outside the law's range).
   [[nodiscard]] FlowCurve flow_curve(double phi) const;
   // Throws std::invalid_argument naming the first bad parameter.
   void validate() const;
   [[nodiscard]] std::string description() const;
+  // brake_width where the rate uses it (braked), else 0.
+  [[nodiscard]] double effective_brake_width() const {
+    return relaxation_rate == RelaxationRate::braked ? brake_width : 0.0;
+  }
 };
 
 // Throws std::invalid_argument unless width is finite and ≥ 0, and 0 unless rate is braked.

@@ -26,7 +26,9 @@ struct ModelSpec {
   std::vector<double> table_phi, table_a;  // table: the (φ, a) rows
   std::string negative_stress = "odd";     // odd | reject
   std::string relaxation = "braked";       // literal | absolute | positive | braked
-  double brake_width = 0.0;                // braked: rounded corners of this width (0: sharp)
+  // braked: rounded corners of this width (0: sharp); unset: default_brake_width for braked.
+  // A width > 0 given with another rate is an error (it would be ignored).
+  std::optional<double> brake_width;
 
   // Validated parameters; throws std::invalid_argument naming the offending value or field.
   [[nodiscard]] ModelParameters build() const;

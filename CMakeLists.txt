@@ -57,14 +57,16 @@ include(RheochaosWarnings)
 include(RheochaosModules)
 
 # ---- version information recorded in every output file ----
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE RHEOCHAOS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT RHEOCHAOS_GIT_DESCRIBE)
-  set(RHEOCHAOS_GIT_DESCRIBE "unknown")
-endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/rheochaos/version.hpp @ONLY)
+# The commit is read at build time (a configure-time value goes stale with every commit built
+# in the same directory); the script also runs now, so the source exists when targets are made.
+set(RHEOCHAOS_GIT_DESCRIBE_SOURCE ${PROJECT_BINARY_DIR}/generated/git_describe.cpp)
+set(rheochaos_git_describe_command ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DIN=${PROJECT_SOURCE_DIR}/cmake/git_describe.cpp.in -DOUT=${RHEOCHAOS_GIT_DESCRIBE_SOURCE}
+    -P ${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake)
+execute_process(COMMAND ${rheochaos_git_describe_command})
+add_custom_target(rheochaos_git_describe COMMAND ${rheochaos_git_describe_command}
+                  BYPRODUCTS ${RHEOCHAOS_GIT_DESCRIBE_SOURCE} VERBATIM)
 
 add_subdirectory(src)
 rheochaos_check_layering()

@@ -1,5 +1,6 @@
 #include "rheochaos/fit/gamma_statistics_fit.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -213,10 +214,72 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
       }
       (side < 0 ? lo_x : hi_x) = root;
     }
-    if (fit.rugged) {
-      fit.warnings.push_back("chi2 is rugged: it falls below chi2_min + " + delta_text +
-                             " again away from the minimum; the interval spans the outermost such evaluation");
+    // Rugged on a fine scale too: between the best scan point's neighbours an evaluation that is
+    // a local extremum by more than Δ against both of its neighbouring evaluations (a chaotic
+    // run's trajectory, and so its statistics, change with any change of Γ: Brent converges
+    // onto a spike, and the first crossing is no error). A smooth χ² has one extremum there,
+    // its minimum, whose neighbours Brent leaves within its tolerance, well inside Δ.
+    const bool interior = best > 0 && best + 1 < scan.size();
+    if (interior) {
+      std::vector<double> cs;
+      for (const auto& [x, e] : objective.evaluations) {
+        if (x >= scan[best - 1] && x <= scan[best + 1]) cs.push_back(objective.chi2(x));
+      }
+      for (std::size_t k = 1; k + 1 < cs.size(); ++k) {
+        const double up = std::min(cs[k] - cs[k - 1], cs[k] - cs[k + 1]);
+        const double down = std::min(cs[k - 1] - cs[k], cs[k + 1] - cs[k]);
+        if (up > fit.delta_chi2 || down > fit.delta_chi2) fit.rugged = true;
+      }
     }
+    bool smoothed = false;
+    if (fit.rugged && interior && settings.rugged_points >= 3) {
+      // χ² as trend plus noise: a least-squares parabola in ln Γ over the best scan point's
+      // neighbours, from rugged_points more evaluations spread evenly there and every earlier
+      // one inside; its vertex is Γ, its curvature a the interval ±√(Δ/a).
+      const double left = scan[best - 1], right = scan[best + 1], mid = 0.5 * (left + right);
+      for (int k = 0; k < settings.rugged_points; ++k) {
+        (void)objective.chi2(left + (right - left) * (k + 0.5) / settings.rugged_points);
+      }
+      std::vector<double> us, ys;
+      for (const auto& [x, e] : objective.evaluations) {
+        if (x >= left && x <= right && std::isfinite(e.chi2)) us.push_back(x - mid), ys.push_back(e.chi2);
+      }
+      const auto n = static_cast<Eigen::Index>(us.size());
+      Eigen::MatrixXd a_matrix(n, 3);
+      Eigen::VectorXd y(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double u = us[static_cast<std::size_t>(i)];
+        a_matrix(i, 0) = 1.0, a_matrix(i, 1) = u, a_matrix(i, 2) = u * u;
+        y(i) = ys[static_cast<std::size_t>(i)];
+      }
+      const Eigen::Vector3d c = a_matrix.colPivHouseholderQr().solve(y);
+      const double vertex = mid - c(1) / (2.0 * c(2));
+      if (c(2) > 0.0 && vertex > left && vertex < right) {
+        smoothed = true;
+        const double minimum = c(0) - c(1) * c(1) / (4.0 * c(2));
+        const double dof = static_cast<double>(std::max<std::size_t>(fit.dof, 1));
+        fit.delta_chi2 = std::max(1.0, minimum / dof);
+        const double half = std::sqrt(fit.delta_chi2 / c(2));
+        x_hat = vertex;
+        lo_x = vertex - half;
+        hi_x = vertex + half;
+        const Evaluation& at_vertex = objective.at(x_hat);
+        fit.chi2 = at_vertex.chi2;
+        fit.statistics = at_vertex.terms;
+        fit.chi2_dof = fit.dof > 0 ? fit.chi2 / static_cast<double>(fit.dof) : GammaStatisticsFit::nan;
+        fit.gamma.value = std::exp(x_hat);
+        fit.warnings.push_back("chi2 is rugged (a chaotic run's statistics change with any change of Gamma): Gamma and its interval are "
+                               "from a parabola fitted to chi2 at " + std::to_string(us.size()) + " evaluations over [" +
+                               gamma_text(left) + ", " + gamma_text(right) + "], minimum " + base::format_value(minimum) +
+                               ", interval at chi2 + " + base::format_value(fit.delta_chi2));
+      }
+    }
+    if (fit.rugged && !smoothed) {
+      fit.warnings.push_back("chi2 is rugged: it falls below chi2_min + " + delta_text +
+                             " again away from the minimum, or jumps between close evaluations; the interval spans the outermost "
+                             "evaluation below it (no parabola fits the best scan interval)");
+    }
+    fit.smoothed = smoothed;
     if (std::isfinite(lo_x)) fit.profile_lo = std::exp(lo_x);
     if (std::isfinite(hi_x)) fit.profile_hi = std::exp(hi_x);
     if (std::isfinite(lo_x) && std::isfinite(hi_x)) {

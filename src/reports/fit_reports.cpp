@@ -119,6 +119,7 @@ nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeries
   j["gamma_profile_hi"] = number_or_null(fit.profile_hi);
   j["delta_chi2"] = fit.delta_chi2;
   j["rugged"] = fit.rugged;
+  j["smoothed"] = fit.smoothed;
   j["chi2"] = number_or_null(fit.chi2);
   j["chi2_dof"] = number_or_null(fit.chi2_dof);
   j["dof"] = fit.dof;

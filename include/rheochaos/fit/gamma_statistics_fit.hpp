@@ -13,8 +13,11 @@
 // neighbours. The uncertainty is the profile interval where χ² rises by Δ = 1 from its minimum
 // (with one parameter, the profile is χ² itself) — by Δ = χ²/dof where that exceeds 1, i.e.
 // errors scaled by √(χ²/dof) when the model does not describe the data within their errors —
-// extended to the outermost evaluation below χ²_min + Δ where χ² is rugged; the scan and every
-// later evaluation are returned as the profile.
+// extended to the outermost evaluation below χ²_min + Δ where χ² is rugged. Where it is rugged
+// on a fine scale (chaotic runs: any change of Γ changes the trajectory, so χ² is a trend plus
+// O(1) noise and Brent lands on a spike), Γ and the interval come from a least-squares parabola
+// in ln Γ over the best scan point's neighbours (rugged_points more evaluations). The scan and
+// every later evaluation are returned as the profile.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -44,6 +47,7 @@ struct GammaStatisticsSettings {
   // series can have block errors of zero.
   double relative_error_floor = 1e-6;
   double tolerance = 1e-5;  // of Brent's minimum and the profile's ends, in ln Γ
+  int rugged_points = 12;   // a rugged χ²: evaluations added for the parabola (< 3: none)
   int max_iterations = 40;
 };
 
@@ -65,7 +69,10 @@ struct GammaStatisticsFit {
   double profile_lo = nan;    // where χ² = χ²_min + Δ below and above Γ (NaN: not within the scan)
   double profile_hi = nan;
   double delta_chi2 = 1.0;    // the rise that defines the interval: 1, or χ²/dof where larger
-  bool rugged = false;        // χ² fell below χ²_min + Δ again beyond a first crossing
+  bool rugged = false;        // χ² fell below χ²_min + Δ again beyond a first crossing, or has
+                              // a spike (an extremum by > Δ against its neighbouring evaluations)
+                              // between the best scan point's neighbours
+  bool smoothed = false;      // rugged: Γ and the interval from a parabola fitted to χ²
   double chi2 = nan, chi2_dof = nan;
   std::size_t dof = 0;        // statistics used − 1
   bool converged = false;

@@ -29,7 +29,7 @@ namespace rheochaos::reports {
 [[nodiscard]] nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& data);
 
 // `rheochaos fit gamma --from statistics --json`: gamma, gamma_err, gamma_at_bound,
-// gamma_profile_lo, gamma_profile_hi, delta_chi2, rugged, chi2, chi2_dof, dof, converged,
+// gamma_profile_lo, gamma_profile_hi, delta_chi2, rugged, smoothed, chi2, chi2_dof, dof, converged,
 // why, integrations, statistics (one object per statistic used: name, data, data_err, model, model_err, pull),
 // profile_gamma, profile_chi2 (every Γ evaluated), dt, t, gdot, gdot_model, warnings.
 [[nodiscard]] nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeriesData& data);

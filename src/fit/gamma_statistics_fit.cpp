@@ -268,6 +268,7 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
         fit.statistics = at_vertex.terms;
         fit.chi2_dof = fit.dof > 0 ? fit.chi2 / static_cast<double>(fit.dof) : GammaStatisticsFit::nan;
         fit.gamma.value = std::exp(x_hat);
+        if (fit.converged) fit.why = "the vertex of a parabola fitted to a rugged chi2 over the best scan interval";
         fit.warnings.push_back("chi2 is rugged (a chaotic run's statistics change with any change of Gamma): Gamma and its interval are "
                                "from a parabola fitted to chi2 at " + std::to_string(us.size()) + " evaluations over [" +
                                gamma_text(left) + ", " + gamma_text(right) + "], minimum " + base::format_value(minimum) +

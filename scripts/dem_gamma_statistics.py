@@ -61,7 +61,7 @@ def main():
         window.unlink()  # the window is the shipped series' rows (lo, hi]
         fit = json.loads(out.stdout)
         entry = {k: fit[k] for k in ("gamma", "gamma_err", "gamma_at_bound", "gamma_profile_lo", "gamma_profile_hi",
-                                     "delta_chi2", "rugged", "chi2", "chi2_dof", "dof", "converged", "why",
+                                     "delta_chi2", "rugged", "smoothed", "chi2", "chi2_dof", "dof", "converged", "why",
                                      "integrations", "statistics", "warnings", "profile_gamma", "profile_chi2")}
         entry.update(name=name, window=[lo, hi], sigma_model=run["model_spectrum_sigma"],
                      command=" ".join(cmd[1:]).replace(str(window), f"<{name}_rate.csv rows in ({lo:g}, {hi:g}]>"))

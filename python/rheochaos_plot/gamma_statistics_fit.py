@@ -73,7 +73,7 @@ def row(axes, fit, name, window):
     ax.loglog(gamma[finite], chi2[finite] - np.min(chi2[finite]) + 1e-3, ".-", lw=0.6, ms=3)
     lo, hi = fit.get("gamma_profile_lo"), fit.get("gamma_profile_hi")
     if lo is not None and hi is not None:
-        ax.axvspan(lo, hi, color="C1", alpha=0.3, label="chi2 + 1")
+        ax.axvspan(lo, hi, color="C1", alpha=0.3, label=f"chi2_min + {fit.get('delta_chi2', 1):.3g}")
         ax.legend(fontsize=7)
     ax.axvline(fit["gamma"], color="C1", lw=0.8)
     ax.set_xlabel(r"$\Gamma$")

@@ -56,6 +56,23 @@ int repeating_multiplicity(const std::vector<Maximum>& m, double range, const Cl
   return 0;
 }
 
+// λ₁ < 0 by more than lambda_significance errors but above −lambda_zero (too slow to count as
+// a fixed point by itself), and the oscillation visibly dying: the std of the series' second half
+// below decay_ratio × that of its first (halves of the whole series, not of the tail: a slow
+// decay shows over the longer span, and each half holds many periods, so a steady cycle's ratio
+// stays near 1). A limit cycle or torus keeps its amplitude, so a slightly negative λ₁ (the
+// estimate's bias) cannot make it a fixed point.
+bool slowly_decaying(std::span<const double> series, const LyapunovEstimate& lyapunov, const ClassificationSettings& s) {
+  if (!std::isfinite(lyapunov.error) || lyapunov.lambda >= 0 ||
+      lyapunov.lambda > -s.lambda_significance * lyapunov.error) {
+    return false;
+  }
+  base::RunningStatistics first, second;
+  const std::size_t half = series.size() / 2;
+  for (std::size_t i = 0; i < series.size(); ++i) (i < half ? first : second).add(series[i]);
+  return second.standard_deviation() < s.decay_ratio * first.standard_deviation();
+}
+
 }  // namespace
 
 std::string_view to_string(DynamicsClass kind) {
@@ -78,6 +95,7 @@ void ClassificationSettings::validate() const {
   if (max_multiplicity < 1) bad("max multiplicity = " + std::to_string(max_multiplicity) + " must be >= 1");
   base::require_non_negative("lambda significance", lambda_significance);
   base::require_non_negative("lambda zero", lambda_zero);
+  if (!(decay_ratio > 0 && decay_ratio < 1)) bad("decay ratio = " + base::format_value(decay_ratio) + " must be in (0, 1)");
   base::require_finite("chaos K", chaos_K);
   if (samples_per_period < 1) bad("samples per period = " + std::to_string(samples_per_period) + " must be >= 1");
   zero_one.validate();
@@ -120,9 +138,15 @@ Classification classify(double dt, std::span<const double> x, const Classificati
     return c;
   }
   const bool settled = tail.standard_deviation() <= s.stationary_tolerance * std::max(std::abs(tail.mean()), c.std);
-  if (settled || (lyapunov && lyapunov->lambda < -lambda_margin)) {
-    if (!settled) c.notes.push_back("lambda_1 < 0: a fixed point, but the series has not settled on it yet");
+  if (settled) {
     c.kind = DynamicsClass::stationary;
+    return c;
+  }
+  if (lyapunov && (lyapunov->lambda < -lambda_margin || slowly_decaying(x, *lyapunov, s))) {
+    // A fixed point not reached yet; γ̇ → 0 (mean 0 within the jammed rate) is the jammed one.
+    c.notes.push_back("lambda_1 = " + base::format_value(lyapunov->lambda) +
+                      " < 0: a fixed point, but the series has not settled on it yet");
+    c.kind = std::abs(tail.mean()) <= s.jammed_rate ? DynamicsClass::jammed : DynamicsClass::stationary;
     return c;
   }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "rheochaos/analysis/classification.hpp"
@@ -82,6 +83,30 @@ TEST(Classification, DecayToZeroRateIsJammed) {
   EXPECT_NE(analysis::classify(0.1, x, {}, std::nullopt, 1e-3).kind, DynamicsClass::jammed);
 }
 
+// The L = 40 jammed start of data/sweep_L40 at (0.8025, 0.25): a torus-like oscillation of
+// amplitude 10⁻⁶ about γ̇ = 0, dying at λ₁ = −0.0014 ± 0.0002 — significant by its error, but
+// inside lambda_zero. It was "quasi-periodic"; it is a jammed state not reached yet. The same
+// oscillation at constant amplitude with the same (biased) exponent stays quasi-periodic, and
+// about a flowing rate the decaying one is stationary.
+TEST(Classification, SlowDecayWithASignificantlyNegativeExponentIsAFixedPointNotYetReached) {
+  const analysis::LyapunovEstimate slow{-0.0014, 0.0002};
+  const auto oscillation = [](double t) { return std::sin(0.44 * t) + 0.5 * std::sin(0.44 * std::sqrt(2.0) * t); };
+  const auto dying = sampled([&](double t) { return 2e-6 * std::exp(-0.0014 * t) * oscillation(t); }, 0.1, 8250);
+  const auto jammed = analysis::classify(0.1, dying, {}, slow);
+  EXPECT_EQ(jammed.kind, DynamicsClass::jammed);
+  ASSERT_FALSE(jammed.notes.empty());
+  EXPECT_NE(jammed.notes.front().find("not settled"), std::string::npos) << jammed.notes.front();
+  // Without the exponent the series alone cannot tell a slow decay from a torus.
+  EXPECT_EQ(analysis::classify(0.1, dying).kind, DynamicsClass::quasi_periodic);
+  const auto steady = sampled([&](double t) { return 2e-6 * oscillation(t); }, 0.1, 8250);
+  EXPECT_EQ(analysis::classify(0.1, steady, {}, slow).kind, DynamicsClass::quasi_periodic);
+  const auto flowing = sampled([&](double t) { return 0.05 + 0.01 * std::exp(-0.0014 * t) * oscillation(t); }, 0.1, 8250);
+  EXPECT_EQ(analysis::classify(0.1, flowing, {}, slow).kind, DynamicsClass::stationary);
+  // An exponent compatible with zero leaves the dying oscillation alone.
+  EXPECT_EQ(analysis::classify(0.1, dying, {}, analysis::LyapunovEstimate{-0.0014, 0.001}).kind,
+            DynamicsClass::quasi_periodic);
+}
+
 TEST(Classification, LimitCycleIsPeriodicWithItsPeriod) {
   const double period = 3.4;
   const auto x = sampled([&](double t) { return 0.05 + 0.005 * std::sin(2 * pi * t / period) +
@@ -152,6 +177,9 @@ TEST(Classification, BadInputIsRejected) {
   std::vector<double> x(100, 1.0);
   x[3] = std::nan("");
   EXPECT_THROW((void)analysis::classify(0.1, x), std::invalid_argument);
+  analysis::ClassificationSettings bad_ratio;
+  bad_ratio.decay_ratio = 1.0;
+  EXPECT_THROW((void)analysis::classify(0.1, std::vector<double>(100, 1.0), bad_ratio), std::invalid_argument);
 }
 
 }  // namespace

@@ -6,7 +6,10 @@
 //   jammed          the rate is ≤ jammed_rate in absolute value everywhere over the tail (the last
 //                   tail_fraction of the series; for the model: every node's γ̇, else the series)
 //   stationary      the tail's standard deviation is ≤ stationary_tolerance × max(|tail mean|,
-//                   std of the whole series); or λ₁ < 0 significantly (a fixed point not yet reached)
+//                   std of the whole series); or, not yet settled, a fixed point approached: λ₁ <
+//                   −max(lambda_zero, lambda_significance × error), or λ₁ < −lambda_significance ×
+//                   error with the oscillation dying (std of the series' second half < decay_ratio
+//                   × its first half's) — then `jammed` if |tail mean| ≤ jammed_rate
 //   chaotic         λ₁ > 0 significantly: λ₁ > max(lambda_zero, lambda_significance × error);
 //                   without an exponent: the 0–1 test's K > chaos_K. (Given both, λ₁ decides and a
 //                   disagreement is noted.)
@@ -40,6 +43,7 @@ struct ClassificationSettings {
   int max_multiplicity = 16;
   double lambda_significance = 3.0;
   double lambda_zero = 0.005;
+  double decay_ratio = 0.8;  // in (0, 1)
   double chaos_K = 0.5;
   int samples_per_period = 4;
   std::size_t min_zero_one_samples = 500;  // fewer after subsampling: no 0–1 test (noted)

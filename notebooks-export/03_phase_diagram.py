@@ -31,7 +31,8 @@ from IPython import get_ipython
 import rheochaos
 from rheochaos_plot import phase_diagram as plot
 
-get_ipython().run_line_magic("matplotlib", "inline")  # the plotting script selected Agg: figures inline again
+get_ipython().run_line_magic("matplotlib", "inline")  # Debian's matplotlibrc selects TkAgg
+
 
 full = os.environ.get("RHEOCHAOS_NOTEBOOK_SIZE", "full") == "full"
 phi_points, path_points = (801, 400) if full else (101, 60)
@@ -83,7 +84,6 @@ from matplotlib.patches import Patch
 spec = importlib.util.spec_from_file_location("plot_sweep", "../scripts/plot_sweep.py")
 plot_sweep = importlib.util.module_from_spec(spec)  # its reader, cell edges, colours, boundaries
 spec.loader.exec_module(plot_sweep)
-get_ipython().run_line_magic("matplotlib", "inline")  # the script, too, selected Agg
 scratch = tempfile.mkdtemp(prefix="rheochaos-03-")
 shutil.copy("../data/sweep/sweep.csv", scratch)
 swept = rheochaos.sweep(x="phi:0.79:0.818:16", y="sigma:1e-3:1:16:log", length=10, points=128, gamma=1e-3,

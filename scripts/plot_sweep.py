@@ -24,12 +24,10 @@ import subprocess
 from pathlib import Path
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import ListedColormap  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.colors import ListedColormap
+from matplotlib.patches import Patch
 
 CLASSES = ["stationary", "jammed", "periodic", "quasi-periodic", "chaotic", "failed"]
 COLOURS = ["#dbe9f6", "#2b6cb0", "#fdae61", "#a6d96a", "#d7191c", "#7f7f7f"]
@@ -178,6 +176,7 @@ def scaling_plot(rows, out):
 
 
 def main():
+    matplotlib.use("Agg")  # the script writes files; an importer (a notebook) keeps its backend
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("directory", help="the sweep's --output directory (holds sweep.csv)")
     parser.add_argument("--output", help="PNG to write (default DIR/sweep_map.png)")

@@ -14,10 +14,8 @@ import sys
 from pathlib import Path
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 
 def read_csv(path):
@@ -130,10 +128,12 @@ def series(directory):
     fig.tight_layout()
     out = Path(directory) / "gamma_dot.png"
     fig.savefig(out, dpi=150)
+    plt.close(fig)
     return out
 
 
 if __name__ == "__main__":
+    matplotlib.use("Agg")  # a script writes files; the functions leave a caller's backend (Jupyter's inline) alone
     if len(sys.argv) > 1 and sys.argv[1] in ("-h", "--help"):
         print(__doc__)
         sys.exit(0)

@@ -14,11 +14,9 @@ import json
 from pathlib import Path
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.lines import Line2D
 
 COLOURS = {
     "inertial-flow": "#dbe9f6",
@@ -176,6 +174,7 @@ def figure(data):
 
 
 def main(argv=None):
+    matplotlib.use("Agg")  # a script writes files; the functions leave a caller's backend (Jupyter's inline) alone
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("directory", help="output directory of `rheochaos phase-diagram --output`")
     args = parser.parse_args(argv)

@@ -21,10 +21,8 @@ import sys
 from pathlib import Path
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 
 def read_csv(path):
@@ -71,6 +69,7 @@ def input_sigma(metadata):
 
 
 def main(argv=None):
+    matplotlib.use("Agg")  # a script writes files; the functions leave a caller's backend (Jupyter's inline) alone
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("dirs", nargs="+", help="output directories of `rheochaos spectrum`")
     parser.add_argument("-o", "--output", default="spectra.png", help="PNG file to write")

@@ -52,3 +52,16 @@ def test_space_time_figure_from_fields_h5(tmp_path):
     bad = subprocess.run([sys.executable, str(script), str(tmp_path), "--quantity", "pressure"], capture_output=True,
                          text=True, timeout=60)
     assert bad.returncode == 2 and "sigma,w,gdot" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_importing_the_plotting_modules_keeps_the_callers_backend():
+    """A notebook's inline backend survives `import rheochaos_plot.…` (the modules used to select
+    Agg on import, so figures stopped showing); only the scripts' main() selects Agg."""
+    package = Path(__file__).resolve().parents[1]
+    modules = [p.stem for p in SCRIPTS if p.stem != "__init__"]
+    code = ("import sys, matplotlib; matplotlib.use('svg'); sys.path.insert(0, sys.argv[1]); import importlib\n"
+            "for m in sys.argv[2:]: importlib.import_module('rheochaos_plot.' + m)\n"
+            "print(matplotlib.get_backend())")
+    r = subprocess.run([sys.executable, "-c", code, str(package), *modules], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "svg", f"a plotting module changed the backend to {r.stdout.strip()}"

@@ -64,7 +64,10 @@ PeakAnalysis find_peaks(const Spectrum& s, const PeakOptions& o) {
   if (!(largest > 0)) return result;
 
   std::vector<double> scratch;
-  for (std::size_t j = 1; j + 1 < c.size(); ++j) {
+  // From the second non-zero frequency: the first bin's left neighbour is the detrended mean's
+  // (≈ 0), so any spectrum falling from it — red noise, a drift, a period longer than the
+  // window — would "peak" there, at a frequency the series does not resolve.
+  for (std::size_t j = 2; j + 1 < c.size(); ++j) {
     if (!(c[j] > c[j - 1] && c[j] >= c[j + 1])) continue;
     if (c[j] < o.min_relative_power * largest) continue;
     const double background = local_background(c, j, scratch);

@@ -127,3 +127,23 @@ TEST(SpectralPeaks, NearbyLowOrderRatiosStayCommensurate) {
     EXPECT_TRUE(p.incommensurate_pairs.empty());
   }
 }
+
+// A red spectrum falls from its first non-zero frequency (a random walk: C ∝ ω⁻²). Its first bin
+// towers over the median around it, but it is not a line the series resolves: no peak there (it
+// was reported as the dominant "peak" of short DEM windows). A line above it is still found.
+TEST(SpectralPeaks, AFallingRedSpectrumHasNoPeakAtItsLowestFrequency) {
+  WelchOptions o;
+  o.segment_length = 512;
+  const auto walk = test::ar1(20000, 0.9999, 1.0, 7);
+  const auto s = welch_spectrum(walk, dt, o);
+  ASSERT_GT(s.c[1], 10 * s.c[5]);  // steeply red: the old rule's prominence test passes at bin 1
+  const auto p = find_peaks(s);
+  EXPECT_FALSE(p.omega_peak) << "peak at " << *p.omega_peak << ", lowest frequency " << s.omega[1];
+  auto x = walk;
+  const auto line = test::tones(x.size(), dt, {{6.0, 3.0}});
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += line[i];
+  const auto with_line = welch_spectrum(x, dt, o);
+  const auto q = find_peaks(with_line);
+  ASSERT_TRUE(q.omega_peak);
+  EXPECT_NEAR(*q.omega_peak, 6.0, 0.2 * with_line.resolution);
+}

@@ -12,7 +12,9 @@
 namespace rheochaos::analysis {
 
 struct PeakOptions {
-  // A peak is a local maximum of C with C ≥ min_prominence × the local background (the median
+  // A peak is a local maximum of C at the second non-zero frequency or above (the first has
+  // only the zero-frequency bin below it, so a falling spectrum would peak there) with
+  // C ≥ min_prominence × the local background (the median
   // of C over ±max(8 bins, 30 %) around it) and C ≥ min_relative_power × the largest C at ω > 0.
   double min_prominence = 10.0;
   double min_relative_power = 1e-8;

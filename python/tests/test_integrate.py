@@ -232,3 +232,17 @@ def test_cli_run_defaults_are_the_library_defaults(cli_run, command):
         assert name in defaults, name
         value = getattr(spec, name)
         assert (defaults[name] == value if isinstance(value, str) else float(defaults[name]) == value), name
+
+
+def test_rounded_brake_is_the_default_and_only_braked_takes_a_width():
+    """brake_width unset means 1e-4 for braked (the same run as brake_width=1e-4, another than the
+    sharp brake_width=0) and nothing for the other rates; a width given with them is an error."""
+    def fingerprint(**kwargs):
+        return rheochaos.integrate(t_end=0.5, points=16, **kwargs)["parameter_fingerprint"]
+
+    default = fingerprint()
+    assert default == fingerprint(brake_width=1e-4)
+    assert default != fingerprint(brake_width=0)
+    assert fingerprint(relaxation="positive") == fingerprint(relaxation="positive", brake_width=0)
+    with pytest.raises(ValueError, match="brake width 0.001"):
+        rheochaos.integrate(t_end=0.5, points=16, relaxation="positive", brake_width=1e-3)

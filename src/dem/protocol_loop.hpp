@@ -40,6 +40,10 @@ struct Segment {
   std::uint64_t total = 0;      // steps of the run (point)
   Progress progress;
   bool fields = true;           // report fields (flow curves do not)
+  // A controller acting on the simulation after every control_every-th step (0: none), after
+  // that step's sample: a feedback loop with its own clock, independent of the sampling.
+  std::uint64_t control_every = 0;
+  std::function<void(std::uint64_t)> control;
 
   [[nodiscard]] bool stop_requested() const { return stop != nullptr && stop->load(std::memory_order_relaxed); }
   // A segment is fresh until its start (the step-0 sample) has been recorded.
@@ -128,13 +132,14 @@ struct Segment {
 
   [[nodiscard]] bool event_after(std::uint64_t k, const Schedule& w) const {
     return k >= total || k % output.sample_every == 0 || fields_due(k) || k % w.report == 0 ||
-           (w.checkpoint_steps > 0 && k % w.checkpoint_steps == 0);
+           (w.checkpoint_steps > 0 && k % w.checkpoint_steps == 0) || (control_every > 0 && k % control_every == 0);
   }
 
   template <class TakeSample>
   void after_step(std::uint64_t k, const Schedule& w, TakeSample& take) {
     state.step = k;
     if (k % output.sample_every == 0) record_sample(k, take);
+    if (control_every > 0 && k % control_every == 0) control(k);
     report_fields(k);
     if (k % w.report == 0) {
       const double fraction = progress.offset + progress.scale * static_cast<double>(k) / static_cast<double>(total);

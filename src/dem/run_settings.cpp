@@ -15,6 +15,10 @@ void require_blocks(int blocks) {
   if (blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(blocks) + " must be >= 2");
 }
 
+void require_control_every(std::uint64_t steps) {
+  if (steps < 1) throw std::invalid_argument("control every = 0 steps: the feedback needs >= 1");
+}
+
 void require_rate(std::string_view name, double rate) {
   base::require_finite(name, rate);
   if (rate == 0.0) throw std::invalid_argument(std::string(name) + " must be non-zero");
@@ -97,6 +101,7 @@ void FeedbackProtocol::validate() const {
   sigma.validate("sigma");
   base::require_positive("t_end", t_end);
   base::require_positive("feedback time", feedback_time);
+  require_control_every(control_every);
   base::require_finite("initial rate", initial_rate);
   require_blocks(blocks);
 }
@@ -122,6 +127,7 @@ void StressScan::validate() const {
   for (double s : sigmas) base::require_positive("sigma", s);
   base::require_positive("time per point", time_per_point);
   base::require_positive("feedback time", feedback_time);
+  require_control_every(control_every);
   base::require_finite("initial rate", initial_rate);
   require_blocks(blocks);
 }
@@ -131,6 +137,7 @@ FeedbackProtocol StressScan::point(std::size_t k) const {
   p.sigma = base::Drive::constant(sigmas.at(k));
   p.t_end = time_per_point;
   p.feedback_time = feedback_time;
+  p.control_every = control_every;
   p.initial_rate = initial_rate;
   p.blocks = blocks;
   return p;

@@ -22,9 +22,8 @@ RunStatus feedback_segment(Simulation& sim, const FeedbackProtocol& p, bool set_
     throw std::invalid_argument("the state to resume is at t = " + format_value(g.clock()) + " of the run, beyond its t_end " +
                                 format_value(p.t_end));
   }
-  const double interval = static_cast<double>(g.output.sample_every) * dt;
+  const double interval = static_cast<double>(p.control_every) * dt;
   const double ly = sim.box().ly;
-  // Measure, then move the rate: dγ̇/dt = (σ₀(t) − σ_xy)/feedback_time over the sampling interval.
   const auto take = [&](std::uint64_t k) {
     Sample s = measured_sample(sim, k);
     const double rate = sim.box().rate;
@@ -32,9 +31,24 @@ RunStatus feedback_segment(Simulation& sim, const FeedbackProtocol& p, bool set_
     s.wall_velocity = rate * ly;
     s.wall_displacement = s.strain * ly;
     s.sigma_imposed = p.sigma.at(s.time);
-    if (k > 0) sim.set_shear_rate(rate + (s.sigma_imposed - s.sigma_xy) / p.feedback_time * interval, true, false);
     return s;
   };
+  // Measure, then move the rate: dγ̇/dt = (σ₀(t) − σ_xy)/feedback_time over the control interval
+  // (after a sample at the same step, which shows the rate that produced the measured stress).
+  g.control_every = p.control_every;
+  g.control = [&](std::uint64_t) {
+    const Measurement m = sim.measure();
+    const double rate = sim.box().rate;
+    sim.set_shear_rate(rate + (p.sigma.at(m.time) - m.sigma_xy) / p.feedback_time * interval, true, false);
+  };
+  // The controller refers to this segment's protocol (a stress scan's is a temporary).
+  struct ControllerReset {
+    Segment& segment;
+    ~ControllerReset() {
+      segment.control_every = 0;
+      segment.control = nullptr;
+    }
+  } reset{g};
   if (g.fresh()) {
     if (set_initial_rate) sim.set_shear_rate(p.initial_rate, true);
     g.begin(take);

@@ -96,6 +96,7 @@ void add_flow_curve_scan_options(OptionTable& t, DemRequest& r) {
   t.number("transient", r.rates.transient_strain, "Strain discarded per rate");
   t.numbers("sigmas", r.stresses.sigmas, "Scan these stresses instead (rate feedback)");
   t.number("feedback-time", r.stresses.feedback_time, "Stress scan: d(rate)/dt = (sigma - sigma_xy)/this");
+  t.integer("control-every", r.stresses.control_every, "Stress scan: steps between rate updates (not --sample-every)");
   t.number("time-per-point", r.stresses.time_per_point, "Stress scan: time per stress (second half averaged)");
   t.number("initial-rate", r.stresses.initial_rate, "Stress scan: rate at the start");
 }
@@ -117,6 +118,7 @@ void add_stress_options(OptionTable& t, DemRequest& r) {
   t.number("feedback-time", r.feedback.feedback_time,
            "> 0: instead of walls a Lees-Edwards cell, d(rate)/dt = (sigma - sigma_xy)/this");
   t.number("initial-rate", r.feedback.initial_rate, "Feedback: rate at the start");
+  t.integer("control-every", r.feedback.control_every, "Feedback: steps between rate updates (not --sample-every)");
 }
 
 void add_export_lammps_options(OptionTable& t, DemRequest& r) {

@@ -270,6 +270,32 @@ TEST(DemProtocols, WallsAndFeedbackResumeBitForBitWithPeriodicCheckpoints) {
   expect_same_samples(ffull.state.samples, fresumed.state.samples);
 }
 
+// The feedback controller has its own clock: the output's sampling does not change the
+// trajectory (it used to update the rate once per sample, so --sample-every changed the run),
+// while the controller's interval does.
+TEST(DemProtocols, FeedbackTrajectoryDoesNotDependOnTheSampling) {
+  FeedbackProtocol feedback;
+  feedback.sigma = base::Drive::constant(0.01);
+  feedback.t_end = 20.0;
+  feedback.control_every = 20;
+  auto coarse = small_run(feedback);
+  coarse.output.sample_every = 20;
+  auto fine = coarse;
+  fine.output.sample_every = 5;
+  const auto a = run_feedback(coarse), b = run_feedback(fine);
+  EXPECT_EQ(state_hash(a.state.simulation.particles), state_hash(b.state.simulation.particles));
+  ASSERT_EQ(b.state.samples.size(), 4 * (a.state.samples.size() - 1) + 1);
+  for (std::size_t i = 0; i < a.state.samples.size(); ++i) {
+    EXPECT_EQ(a.state.samples[i].gamma_dot, b.state.samples[4 * i].gamma_dot) << i;
+    EXPECT_EQ(a.state.samples[i].sigma_xy, b.state.samples[4 * i].sigma_xy) << i;
+  }
+  auto faster = coarse;
+  faster.protocol.control_every = 10;
+  EXPECT_NE(run_feedback(faster).state.samples.back().gamma_dot, a.state.samples.back().gamma_dot);
+  faster.protocol.control_every = 0;
+  EXPECT_THROW((void)run_feedback(faster), std::invalid_argument);
+}
+
 // A stress step on the walls: identical to the constant drive until t_change, a faster flow
 // after it; the applied stress of every sample is σ₀(t), and the wall carries σ₀ at the middle of
 // the last step.

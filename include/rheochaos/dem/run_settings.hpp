@@ -75,12 +75,15 @@ struct WallsProtocol {
   void validate() const;
 };
 
-// Stress control in a Lees–Edwards cell by rate feedback: every sample dγ̇/dt = (σ₀(t) − σ_xy)/
-// feedback_time moves the rate (the velocity profile follows). Averages over the second half.
+// Stress control in a Lees–Edwards cell by rate feedback: every control_every steps
+// dγ̇/dt = (σ₀(t) − σ_xy)/feedback_time moves the rate (the velocity profile follows) by one
+// Euler step of control_every·dt. The controller has its own clock, so the output's
+// sample_every does not change the trajectory. Averages over the second half.
 struct FeedbackProtocol {
   base::Drive sigma = base::Drive::constant(0.01);
   double t_end = 100.0;       // simulated time of the run; a resume may extend it
   double feedback_time = 2.0;
+  std::uint64_t control_every = 20;  // steps between rate updates (≥ 1; 20 = the default sampling)
   double initial_rate = 1e-3; // at the start of the run
   int blocks = 10;
 
@@ -104,6 +107,7 @@ struct StressScan {
   std::vector<double> sigmas{0.005, 0.01, 0.02};
   double time_per_point = 500.0;
   double feedback_time = 2.0;
+  std::uint64_t control_every = 20;  // as FeedbackProtocol's
   double initial_rate = 1e-3;  // at the start of the scan
   int blocks = 10;
 

@@ -127,6 +127,8 @@ void bind_dem(py::module_& m) {
                     [](DemArgs& a, std::vector<double> v) { a.stresses.sigmas = std::move(v); })
       .def_property("scan_feedback_time", [](const DemArgs& a) { return a.stresses.feedback_time; },
                     [](DemArgs& a, double v) { a.stresses.feedback_time = v; })
+      .def_property("scan_control_every", [](const DemArgs& a) { return a.stresses.control_every; },
+                    [](DemArgs& a, std::uint64_t v) { a.stresses.control_every = v; })
       .def_property("time_per_point", [](const DemArgs& a) { return a.stresses.time_per_point; },
                     [](DemArgs& a, double v) { a.stresses.time_per_point = v; })
       .def_property("scan_initial_rate", [](const DemArgs& a) { return a.stresses.initial_rate; },
@@ -151,6 +153,8 @@ void bind_dem(py::module_& m) {
                     [](DemArgs& a, double v) { a.walls.wall_mass = v; })
       .def_property("feedback_time", [](const DemArgs& a) { return a.feedback.feedback_time; },
                     [](DemArgs& a, double v) { a.feedback.feedback_time = v; })
+      .def_property("control_every", [](const DemArgs& a) { return a.feedback.control_every; },
+                    [](DemArgs& a, std::uint64_t v) { a.feedback.control_every = v; })
       .def_property("initial_rate", [](const DemArgs& a) { return a.feedback.initial_rate; },
                     [](DemArgs& a, double v) { a.feedback.initial_rate = v; });
 

@@ -531,7 +531,8 @@ def dem_shear(rate: Optional[float] = None, strain: Optional[float] = None, tran
 def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[float] = None,
                   transient: Optional[float] = None, sigmas: Optional[Sequence[float]] = None,
                   feedback_time: Optional[float] = None, time_per_point: Optional[float] = None,
-                  initial_rate: Optional[float] = None, particles: Optional[int] = None, phi: Optional[float] = None,
+                  initial_rate: Optional[float] = None, control_every: Optional[int] = None,
+                  particles: Optional[int] = None, phi: Optional[float] = None,
                   seed: Optional[int] = None, input: Optional[str] = None, k: Optional[float] = None,
                   eta: Optional[float] = None, mu: Optional[float] = None, clip_attractive: Optional[bool] = None,
                   dt: Optional[float] = None, skin: Optional[float] = None, threads: Optional[int] = None,
@@ -542,7 +543,8 @@ def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[floa
     completed point): the stress at imposed ``rates`` [1e-3, 3e-3, 1e-2, 3e-2, 0.1], each for
     ``strain`` [1] after ``transient`` [0.3] and continuing the last; or, with ``sigmas``, the
     rate at imposed stresses by rate feedback (d rate/dt = (sigma - sigma_xy)/``feedback_time``
-    [2], ``time_per_point`` [500], second half averaged, from ``initial_rate`` [1e-3]).
+    [2], every ``control_every`` [20] steps, ``time_per_point`` [500], second half averaged, from
+    ``initial_rate`` [1e-3]).
 
 {doc}
     """
@@ -550,7 +552,8 @@ def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[floa
         raise ValueError("give rates or sigmas, not both")
     return _dem("flowcurve", output, resume, force, observer, rates=rates, scan_strain=strain,
                 scan_transient=transient, sigmas=sigmas, scan_feedback_time=feedback_time,
-                time_per_point=time_per_point, scan_initial_rate=initial_rate, particles=particles, phi=phi,
+                time_per_point=time_per_point, scan_initial_rate=initial_rate, scan_control_every=control_every,
+                particles=particles, phi=phi,
                 seed=seed, input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
                 threads=threads, sample_every=sample_every, blocks=blocks)
 
@@ -560,6 +563,7 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
                amplitude: Optional[float] = None, angular_frequency: Optional[float] = None,
                t_end: Optional[float] = None, layer: Optional[float] = None, wall_mass: Optional[float] = None,
                feedback_time: Optional[float] = None, initial_rate: Optional[float] = None,
+               control_every: Optional[int] = None,
                particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
                input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
                mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
@@ -571,7 +575,8 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
     """Stress control sigma(t), as ``rheochaos dem stress --json``: a frozen rough bottom and a top
     wall (``layer`` [1.5] largest diameters thick, ``wall_mass`` [0: its disks']) driven by
     sigma Lx up to ``t_end`` [100]; or with ``feedback_time`` > 0 a Lees-Edwards cell whose rate
-    follows d rate/dt = (sigma - sigma_xy)/feedback_time from ``initial_rate``. The drive
+    follows d rate/dt = (sigma - sigma_xy)/feedback_time from ``initial_rate``, updated every
+    ``control_every`` [20] steps (its own clock: ``sample_every`` does not change the run). The drive
     ``drive`` constant | step | ramp | oscillation: ``sigma`` [0.01] (before the change; the
     mean of an oscillation), ``sigma_final``, ``t_change``, ``ramp_duration``, ``cycles``,
     ``amplitude``, ``angular_frequency``. ``checkpoint_time``: checkpoint every this time.
@@ -581,7 +586,8 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
     return _dem("stress", output, resume, force, observer, sigma=sigma, drive=drive, sigma_final=sigma_final,
                 t_change=t_change, ramp_duration=ramp_duration, cycles=cycles, amplitude=amplitude,
                 angular_frequency=angular_frequency, t_end=t_end, layer=layer, wall_mass=wall_mass,
-                feedback_time=feedback_time, initial_rate=initial_rate, particles=particles, phi=phi, seed=seed,
+                feedback_time=feedback_time, initial_rate=initial_rate, control_every=control_every,
+                particles=particles, phi=phi, seed=seed,
                 input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
                 threads=threads, sample_every=sample_every, blocks=blocks, checkpoint_every=checkpoint_time,
                 fields_every=fields_every, field_bins=field_bins, map_cells=map_cells)

@@ -42,6 +42,19 @@ def test_stress_is_the_cli_json(cli):
     assert_same(*cli_fields(py, ref, ignore=TIMING))
 
 
+def test_feedback_control_every_is_the_cli_flag_and_not_the_sampling(cli):
+    py = rheochaos.dem_stress(sigma=0.01, feedback_time=2.0, t_end=6.0, sample_every=5, control_every=10, blocks=4,
+                              **SYSTEM)
+    ref = cli("dem", "stress", "--sigma", "0.01", "--feedback-time", "2", "--t-end", "6", "--sample-every", "5",
+              "--control-every", "10", "--blocks", "4", *SYSTEM_FLAGS)
+    assert_same(*cli_fields(py, ref, ignore=TIMING))
+    coarse = rheochaos.dem_stress(sigma=0.01, feedback_time=2.0, t_end=6.0, sample_every=10, control_every=10,
+                                  blocks=4, **SYSTEM)
+    assert coarse["series"]["gamma_dot"][-1] == py["series"]["gamma_dot"][-1]
+    with pytest.raises(ValueError, match="control every"):
+        rheochaos.dem_stress(sigma=0.01, feedback_time=2.0, t_end=1.0, control_every=0, **SYSTEM)
+
+
 def test_keyboard_interrupt_checkpoints_and_the_resume_is_bit_for_bit(cli, tmp_path):
     args = dict(rate=0.05, strain=0.3, transient=0.1, sample_every=5, blocks=4, **SYSTEM)
     whole = rheochaos.dem_shear(**args)

@@ -19,10 +19,8 @@ import math
 from pathlib import Path
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 
 def welch(x, dt, segments=8):
@@ -83,6 +81,7 @@ def row(axes, fit, name, window):
 
 
 def main(argv=None):
+    matplotlib.use("Agg")  # a script writes files; the functions leave a caller's backend (Jupyter's inline) alone
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("fits", nargs="+", type=Path)
     parser.add_argument("-o", "--output", type=Path, required=True)

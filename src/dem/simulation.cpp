@@ -214,6 +214,7 @@ struct ForcePass {
   TangentialCundallStrack tangential;
   double dt, hdt;
   bool update_history, kick;
+  bool record;  // store every pair's force (else only those of waiting particles' pairs)
   Box box;
   const std::uint32_t *first, *second, *off, *inc, *rows;
   double *xi, *pfx, *pfy, *pft;
@@ -278,6 +279,9 @@ inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
     dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
     x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
   }
+  k.fx[i] = 0.0;  // the next pass accumulates the forces from zero
+  k.fy[i] = 0.0;
+  k.tq[i] = 0.0;
   if (k.body != nullptr) {
     BodyCache& b = k.body[i];
     b.x = x[i];
@@ -289,8 +293,24 @@ inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
   return dx[i] * dx[i] + dy[i] * dy[i];
 }
 
-// The sum over particle i's pairs in increasing pair order (fixed: independent of threads),
-// fused with the second half-kick of velocity Verlet.
+// The second half-kick of velocity Verlet for particle i, whose force (fx, fy) and the sum of
+// its tangential forces (st) are complete.
+inline void finish_kick(const ForcePass& k, std::ptrdiff_t i, double sx, double sy, double st) {
+  const BodyCache& b = k.body[i];
+  const double t = -b.radius * st;
+  k.fx[i] = sx;
+  k.fy[i] = sy;
+  k.tq[i] = t;
+  if (k.kick && b.group == Group::free) {
+    const double im = 1.0 / b.mass;
+    k.vx[i] += sx * im * k.hdt;
+    k.vy[i] += sy * im * k.hdt;
+    k.om[i] += t / k.inertia[i] * k.hdt;
+  }
+}
+
+// The sum over a waiting particle's pairs from the stored pair forces, in increasing pair order
+// (the order in which the pass accumulates every other particle's), and its second half-kick.
 inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
   double sx = 0.0, sy = 0.0, st = 0.0;
   const std::uint32_t* const inc = k.inc;
@@ -309,94 +329,131 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
     }
     st += pft[q];
   }
-  const double t = -k.rad[i] * st;
-  k.fx[i] = sx;
-  k.fy[i] = sy;
-  k.tq[i] = t;
-  if (k.kick && k.grp[i] == Group::free) {
-    const double im = 1.0 / k.mass[i];
-    k.vx[i] += sx * im * k.hdt;
-    k.vy[i] += sy * im * k.hdt;
-    k.om[i] += t / k.inertia[i] * k.hdt;
-  }
+  finish_kick(k, i, sx, sy, st);
 }
 
-// Particles [lo, hi) in blocks of 32: the pairs with first in the block (one flat loop), then
-// each particle's sum and kick — all pairs of particle i are done by then (a pair (a, i) has
-// a < i, and no later pair reads i) — except for particles with a pair before pair q_lo
-// (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
-// computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
-// more than the mispredicted contact/sliding branches save.)
-// `waiting` may be nullptr (the waiting particles are known already).
-void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>* waiting) {
-  const std::uint32_t* const first = k.first;
+// Particles [lo, hi) in blocks of 32: the pairs (i, j > i) of the block's particles in pair
+// order, each pair's force added to both particles' sums (p.fx, p.fy, and Σ F_t in p.torque;
+// zero at the start of the pass), then each particle's torque and second half-kick — all pairs
+// of particle i are done by then (a pair (a, i) has a < i, and no later pair reads i). Every
+// particle's sum thus runs over its pairs in increasing pair order, whatever the threads (and as
+// the gather from stored pair forces did before). A thread writes the sums of its own particles
+// only: a particle with a pair evaluated by an earlier thread (`waits`, all of whose pairs have
+// their forces stored) is summed after the barrier by gather_kick. The pair forces of the other
+// pairs are stored only where `record` (the last step of run(), step(), compute_forces): they
+// are observable only between steps (measure, fields, snapshots), and not storing them spares
+// the pass 24 bytes per pair written and read back. (A branch-free contact loop, computing every
+// listed pair and selecting, ran at 0.6× this speed: more instructions cost more than the
+// mispredicted contact/sliding branches save.)
+void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
   const std::uint32_t* const second = k.second;
-  const std::uint32_t* const off = k.off;
-  const std::uint32_t* const inc = k.inc;
   const std::uint32_t* const rows = k.rows;
   double* const xi = k.xi;
   double* const pfx = k.pfx;
   double* const pfy = k.pfy;
   double* const pft = k.pft;
+  double* const fx = k.fx;
+  double* const fy = k.fy;
+  double* const tq = k.tq;
   std::uint8_t* const state = k.state;
   const BodyCache* const body = k.body;
   const Box box = k.box;
   const double dt = k.dt;
   const bool update_history = k.update_history;
+  const bool record = k.record;
   constexpr std::ptrdiff_t block = 32;
   for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
-    const std::uint32_t q1 = rows[b1];
-    for (std::uint32_t q = rows[b0]; q < q1; ++q) {
-      const BodyCache& bi = body[first[q]];
-      const BodyCache& bj = body[second[q]];
-      const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
-      const double r2 = g.dx * g.dx + g.dy * g.dy;
-      const double rs = bi.radius + bj.radius;
-      if (r2 >= rs * rs) {
-        // (skipping these stores where the pair was apart already, to keep its lines clean, ran
-        // at 0.9x the speed at N = 8000)
-        if (update_history) xi[q] = 0.0;
-        state[q] = 0;
-        pfx[q] = 0.0;
-        pfy[q] = 0.0;
-        pft[q] = 0.0;
-        continue;
+    for (std::ptrdiff_t i = b0; i < b1; ++i) {
+      const BodyCache& bi = body[i];
+      const bool own_i = bi.waits == 0;
+      double sx = fx[i], sy = fy[i], st = tq[i];
+      const std::uint32_t q1 = rows[i + 1];
+      for (std::uint32_t q = rows[i]; q < q1; ++q) {
+        const std::uint32_t j = second[q];
+        const BodyCache& bj = body[j];
+        const bool store = record || !own_i || bj.waits != 0;
+        const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
+        const double r2 = g.dx * g.dx + g.dy * g.dy;
+        const double rs = bi.radius + bj.radius;
+        if (r2 >= rs * rs) {
+          // (skipping these stores where the pair was apart already, to keep its lines clean, ran
+          // at 0.9x the speed at N = 8000)
+          if (update_history) xi[q] = 0.0;
+          state[q] = 0;
+          if (store) {
+            pfx[q] = 0.0;
+            pfy[q] = 0.0;
+            pft[q] = 0.0;
+          }
+          continue;
+        }
+        const double r = std::sqrt(r2);
+        const double inv_r = 1.0 / r;
+        const double nx = g.dx * inv_r;
+        const double ny = g.dy * inv_r;
+        const double overlap = rs - r;
+        const double dvx = bi.vx - bj.vx + g.dvx;
+        const double dvy = bi.vy - bj.vy;
+        const double vn = dvx * nx + dvy * ny;
+        const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
+        double meff;
+        if (bi.group == Group::free && bj.group == Group::free) {
+          meff = bi.mass * bj.mass / (bi.mass + bj.mass);
+        } else {
+          meff = (bi.group == Group::free) ? bi.mass : bj.mass;
+        }
+        const double fn = k.normal.force(overlap, vn, meff);
+        bool sliding = false;
+        double spring = xi[q];
+        const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
+        if (update_history) xi[q] = spring;
+        const double px = fn * nx - ft * ny;
+        const double py = fn * ny + ft * nx;
+        state[q] = sliding ? 2 : 1;
+        if (store) {
+          pfx[q] = px;
+          pfy[q] = py;
+          pft[q] = ft;
+        }
+        sx += px;
+        sy += py;
+        st += ft;
+        if (bj.waits == 0) {
+          fx[j] -= px;
+          fy[j] -= py;
+          tq[j] += ft;
+        }
       }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = g.dx * inv_r;
-      const double ny = g.dy * inv_r;
-      const double overlap = rs - r;
-      const double dvx = bi.vx - bj.vx + g.dvx;
-      const double dvy = bi.vy - bj.vy;
-      const double vn = dvx * nx + dvy * ny;
-      const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
-      double meff;
-      if (bi.group == Group::free && bj.group == Group::free) {
-        meff = bi.mass * bj.mass / (bi.mass + bj.mass);
-      } else {
-        meff = (bi.group == Group::free) ? bi.mass : bj.mass;
+      if (own_i) {
+        fx[i] = sx;
+        fy[i] = sy;
+        tq[i] = st;
       }
-      const double fn = k.normal.force(overlap, vn, meff);
-      bool sliding = false;
-      double spring = xi[q];
-      const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
-      if (update_history) xi[q] = spring;
-      pfx[q] = fn * nx - ft * ny;
-      pfy[q] = fn * ny + ft * nx;
-      pft[q] = ft;
-      state[q] = sliding ? 2 : 1;
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
-      if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {
-        if (waiting != nullptr) waiting->push_back(i);  // (nullptr: already known)
-      } else {
-        gather_kick(k, i);
-      }
+      if (body[i].waits == 0) finish_kick(k, i, fx[i], fy[i], tq[i]);
     }
   }
+}
+
+// The particles of [lo, hi) with a pair evaluated by an earlier thread (their first pair, the
+// one with the smallest index, comes before the range's first pair rows[lo]): marked `waits`
+// and listed in `waiting`; the others' marks cleared. Their sums are zeroed with the others'.
+void mark_waiting(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::vector<std::ptrdiff_t>& waiting) {
+  waiting.clear();
+  const std::uint32_t q_lo = k.rows[lo];
+  for (std::ptrdiff_t i = lo; i < hi; ++i) {
+    const bool w = k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo;
+    k.body[i].waits = w ? 1 : 0;
+    if (w) waiting.push_back(i);
+  }
+}
+
+void zero_sums(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  std::fill(k.fx + lo, k.fx + hi, 0.0);
+  std::fill(k.fy + lo, k.fy + hi, 0.0);
+  std::fill(k.tq + lo, k.tq + hi, 0.0);
 }
 
 }  // namespace
@@ -413,6 +470,7 @@ ForcePass make_pass(const SimulationSettings& settings, const Box& box, PairList
                    0.5 * settings.dt,
                    update_history,
                    kick,
+                   true,
                    box,
                    pairs.first.data(),
                    pairs.second.data(),
@@ -482,6 +540,7 @@ int Simulation::team_size() const {
 }
 
 void Simulation::refresh_bodies() {
+  waits_marked_ = false;
   const std::size_t n = p_.size();
   bodies_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -500,6 +559,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
   // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
   if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
+  bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
@@ -510,12 +570,19 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
-    force_pass(k, lo, hi, rows[lo], &waiting);
+    zero_sums(k, lo, hi);
+    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
+    if (team > 1) {
+#pragma omp barrier
+    }
+    force_pass(k, lo, hi);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
     }
+    if (t == 0) marked = team > 1;
   }  // omp parallel
+  waits_marked_ = marked;
   wall_force_ = 0.0;
   if (wall_.enabled) {
     const Group* grp = p_.group.data();
@@ -632,6 +699,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   std::vector<const std::vector<std::ptrdiff_t>*> published(static_cast<std::size_t>(nt));
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
+  bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
@@ -643,8 +711,14 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
     // The waiting particles (all in the later threads' ranges) are the same at every step of the
-    // segment: found in its first pass, then shared out evenly among the threads after the
+    // segment: found before its first pass, then shared out evenly among the threads after the
     // barrier (each is touched by one thread only between the two barriers).
+    zero_sums(k, lo, hi);  // (zero already after the first half; kept for robustness)
+    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
+    published[static_cast<std::size_t>(t)] = &waiting;
+    if (team > 1) {  // the marks are read by the other threads' passes
+#pragma omp barrier
+    }
     std::vector<std::ptrdiff_t> share;
     ForcePass pass = k;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
@@ -655,8 +729,8 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       const bool last = steps + 1 == left;
       d.box.shift = next_shift(pass.box, dt);
       double mine = 0.0;
-      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr);
-      if (steps == 0) published[static_cast<std::size_t>(t)] = &waiting;
+      pass.record = last;  // the pair forces are observable after run() only
+      force_pass(pass, lo, hi);
       if (team > 1) {
 #pragma omp barrier
       }
@@ -706,6 +780,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       done = steps;
       max2 = reduced;
       shift = pass.box.shift;
+      marked = team > 1;
     }
   }  // omp parallel
   // the clock, in the order step() advances it
@@ -719,6 +794,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   box_.shift = shift;
   if (drifted || done > 1) max_disp_ = std::sqrt(max2);
   steps_ += done;
+  waits_marked_ = marked;
   wall_force_ = 0.0;
   return done;
 }

@@ -78,9 +78,12 @@ struct Snapshot {
 
 // The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
 // eight arrays): a copy of Particles kept current by the simulation (internal).
+// `waits`: the disk has a pair evaluated by an earlier thread; its force is summed after the
+// barrier from the stored pair forces (the others' are accumulated in the pass).
 struct alignas(64) BodyCache {
   double x, y, vx, vy, omega, radius, mass;
   Group group;
+  std::uint8_t waits = 0;
 };
 
 class Simulation {
@@ -169,6 +172,7 @@ class Simulation {
   std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
+  bool waits_marked_ = false;      // some bodies_[i].waits may be set (by a pass on several threads)
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

@@ -225,6 +225,7 @@ struct ForcePass {
   const Group* grp;
   double *dx, *dy;  // displacements since the last build, relative to the affine flow
   BodyCache* body;  // the pair loop's copy of the disks (nullptr: not kept current)
+  bool body_state = false;  // body holds x, y, vx, vy, ω (run(n)); Particles is updated at the end
 };
 
 // The first half of the next step for one particle: half-kick with its force, drift, and the
@@ -236,61 +237,67 @@ struct Drift {
   Box box;
   double dt, hdt, flow, y_ref, wall_v;
 };
+// kBody: the disk's position, velocities, mass and group are read from and written to its
+// BodyCache line (run(n), where that copy is the state and Particles is brought up to date at the
+// end of a segment: one line per disk instead of eight arrays); else to Particles, with the copy
+// refreshed if kept.
+template <bool kBody>
 inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
-  double* const x = k.x;
-  double* const y = k.y;
-  double* const vx = k.vx;
-  double* const vy = k.vy;
-  double* const om = k.om;
-  double* const dx = k.dx;
-  double* const dy = k.dy;
+  BodyCache* const b = k.body != nullptr ? k.body + i : nullptr;
+  double& x = kBody ? b->x : k.x[i];
+  double& y = kBody ? b->y : k.y[i];
+  double& vx = kBody ? b->vx : k.vx[i];
+  double& vy = kBody ? b->vy : k.vy[i];
+  double& om = kBody ? b->omega : k.om[i];
+  const Group group = kBody ? b->group : k.grp[i];
+  double& dx = k.dx[i];
+  double& dy = k.dy[i];
   const double dt = d.dt, hdt = d.hdt;
   const Box& box = d.box;
-  if (k.grp[i] == Group::free) {
-    const double im = 1.0 / k.mass[i];
-    vx[i] += k.fx[i] * im * hdt;
-    vy[i] += k.fy[i] * im * hdt;
-    om[i] += k.tq[i] / k.inertia[i] * hdt;
-    const double sx = vx[i] * dt;
-    const double sy = vy[i] * dt;
-    double xn = x[i] + sx;
-    double yn = y[i] + sy;
-    dx[i] += sx - d.flow * (y[i] - d.y_ref) * dt;
-    dy[i] += sy;
+  if (group == Group::free) {
+    const double im = 1.0 / (kBody ? b->mass : k.mass[i]);
+    vx += k.fx[i] * im * hdt;
+    vy += k.fy[i] * im * hdt;
+    om += k.tq[i] / k.inertia[i] * hdt;
+    const double sx = vx * dt;
+    const double sy = vy * dt;
+    double xn = x + sx;
+    double yn = y + sy;
+    dx += sx - d.flow * (y - d.y_ref) * dt;
+    dy += sy;
     if (box.periodic_y) {
       const double jump = box.rate * box.ly;
       if (yn >= box.ly) {
         yn -= box.ly;
         xn -= box.shift;
-        vx[i] -= jump;
+        vx -= jump;
       } else if (yn < 0.0) {
         yn += box.ly;
         xn += box.shift;
-        vx[i] += jump;
+        vx += jump;
       }
       if (yn >= box.ly) yn = 0.0;
     }
-    x[i] = wrap(xn, box.lx);
-    y[i] = yn;
-  } else if (k.grp[i] == Group::wall) {
-    vx[i] = d.wall_v;
-    vy[i] = 0.0;
-    om[i] = 0.0;
-    dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
-    x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
+    x = wrap(xn, box.lx);
+    y = yn;
+  } else if (group == Group::wall) {
+    vx = d.wall_v;
+    vy = 0.0;
+    om = 0.0;
+    dx += (d.wall_v - d.flow * (y - d.y_ref)) * dt;
+    x = wrap(x + d.wall_v * dt, box.lx);
   }
   k.fx[i] = 0.0;  // the next pass accumulates the forces from zero
   k.fy[i] = 0.0;
   k.tq[i] = 0.0;
-  if (k.body != nullptr) {
-    BodyCache& b = k.body[i];
-    b.x = x[i];
-    b.y = y[i];
-    b.vx = vx[i];
-    b.vy = vy[i];
-    b.omega = om[i];
+  if (!kBody && b != nullptr) {
+    b->x = x;
+    b->y = y;
+    b->vx = vx;
+    b->vy = vy;
+    b->omega = om;
   }
-  return dx[i] * dx[i] + dy[i] * dy[i];
+  return dx * dx + dy * dy;
 }
 
 // The second half-kick of velocity Verlet for particle i, whose force (fx, fy) and the sum of
@@ -303,9 +310,16 @@ inline void finish_kick(const ForcePass& k, std::ptrdiff_t i, double sx, double 
   k.tq[i] = t;
   if (k.kick && b.group == Group::free) {
     const double im = 1.0 / b.mass;
-    k.vx[i] += sx * im * k.hdt;
-    k.vy[i] += sy * im * k.hdt;
-    k.om[i] += t / k.inertia[i] * k.hdt;
+    if (k.body_state) {  // no later pair of this pass reads the disk (its pairs are all done)
+      BodyCache& bw = k.body[i];
+      bw.vx += sx * im * k.hdt;
+      bw.vy += sy * im * k.hdt;
+      bw.omega += t / k.inertia[i] * k.hdt;
+    } else {
+      k.vx[i] += sx * im * k.hdt;
+      k.vy[i] += sy * im * k.hdt;
+      k.om[i] += t / k.inertia[i] * k.hdt;
+    }
   }
 }
 
@@ -617,7 +631,7 @@ void Simulation::integrate_first_half() {
   const int nt = team_size();
   (void)nt;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift(k, d, i));
+  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift<false>(k, d, i));
   max_disp_ = std::sqrt(max2);
   time_ += dt;
   if (box_.periodic_y) strain_ += box_.rate * dt;
@@ -721,6 +735,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     }
     std::vector<std::ptrdiff_t> share;
     ForcePass pass = k;
+    pass.body_state = true;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
     double affine = affine_since_build_;
     std::uint64_t steps = 0;
@@ -749,7 +764,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       }
       for (const std::ptrdiff_t i : share) {
         gather_kick(pass, i);
-        if (!last) mine = std::max(mine, kick_drift(pass, d, i));
+        if (!last) mine = std::max(mine, kick_drift<true>(pass, d, i));
       }
       if (!last) {  // the first half of the next step for the thread's other particles
         std::size_t w = 0;  // the thread's own waiting particles (increasing) are in the shares
@@ -758,7 +773,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
             ++w;
             continue;
           }
-          mine = std::max(mine, kick_drift(pass, d, i));
+          mine = std::max(mine, kick_drift<true>(pass, d, i));
         }
       }
       ++steps;
@@ -775,6 +790,14 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     }
     if (team > 1) {  // the lists in `published` are read until every thread is here
 #pragma omp barrier
+    }
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {  // Particles up to date (the shares' disks too)
+      const BodyCache& b = k.body[i];
+      k.x[i] = b.x;
+      k.y[i] = b.y;
+      k.vx[i] = b.vx;
+      k.vy[i] = b.vy;
+      k.om[i] = b.omega;
     }
     if (t == 0) {
       done = steps;

@@ -359,7 +359,7 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
 // the pass 24 bytes per pair written and read back. (A branch-free contact loop, computing every
 // listed pair and selecting, ran at 0.6× this speed: more instructions cost more than the
 // mispredicted contact/sliding branches save.)
-void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const Drift* drift) {
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const rows = k.rows;
   double* const xi = k.xi;
@@ -375,6 +375,7 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
   const double dt = k.dt;
   const bool update_history = k.update_history;
   const bool record = k.record;
+  double max2 = 0.0;
   constexpr std::ptrdiff_t block = 32;
   for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
@@ -446,9 +447,12 @@ void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
       }
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
-      if (body[i].waits == 0) finish_kick(k, i, fx[i], fy[i], tq[i]);
+      if (body[i].waits != 0) continue;
+      finish_kick(k, i, fx[i], fy[i], tq[i]);
+      if (drift != nullptr) max2 = std::max(max2, kick_drift<true>(k, *drift, i));
     }
   }
+  return max2;
 }
 
 // The particles of [lo, hi) with a pair evaluated by an earlier thread (their first pair, the
@@ -589,7 +593,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     if (team > 1) {
 #pragma omp barrier
     }
-    force_pass(k, lo, hi);
+    (void)force_pass(k, lo, hi, nullptr);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
@@ -745,7 +749,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       d.box.shift = next_shift(pass.box, dt);
       double mine = 0.0;
       pass.record = last;  // the pair forces are observable after run() only
-      force_pass(pass, lo, hi);
+      mine = force_pass(pass, lo, hi, last ? nullptr : &d);
       if (team > 1) {
 #pragma omp barrier
       }
@@ -765,16 +769,6 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       for (const std::ptrdiff_t i : share) {
         gather_kick(pass, i);
         if (!last) mine = std::max(mine, kick_drift<true>(pass, d, i));
-      }
-      if (!last) {  // the first half of the next step for the thread's other particles
-        std::size_t w = 0;  // the thread's own waiting particles (increasing) are in the shares
-        for (std::ptrdiff_t i = lo; i < hi; ++i) {
-          if (w < waiting.size() && waiting[w] == i) {
-            ++w;
-            continue;
-          }
-          mine = std::max(mine, kick_drift<true>(pass, d, i));
-        }
       }
       ++steps;
       if (last) break;

@@ -176,6 +176,51 @@ TEST(DemDynamics, RunOfManyStepsEqualsSingleStepsBitForBit) {
   }
 }
 
+TEST(DemDynamics, DiskForcesAreThePairForcesSummedInPairOrder) {
+  // The pass accumulates every disk's force over its pairs in increasing pair order (the threads'
+  // boundary disks from the stored pair forces), and the pair forces of run()'s last step are
+  // stored: summing the stored pair forces over each disk's incidence list in that order gives
+  // the disk's force and torque bit for bit, on 1, 2 and 3 threads alike; compute_forces() twice
+  // gives what it gives once (the sums start from zero).
+  const auto pk = packing(600, 0.8, 21);
+  std::vector<double> fx_one;
+  for (int threads : {1, 2, 3}) {
+    auto sim = sheared(pk, 0.05, threads, 2.0, 40);
+    sim.run(57);  // across re-sorts (steps 40) and rebuilds
+    EXPECT_GE(sim.sorts(), 2u);
+    for (int pass = 0; pass < 3; ++pass) {
+      if (pass > 0) sim.compute_forces();
+      const Particles& p = sim.particles();
+      const PairList& pl = sim.pairs();
+      std::size_t loaded = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        double sx = 0.0, sy = 0.0, st = 0.0;
+        for (std::uint32_t s = pl.offsets[i]; s < pl.offsets[i + 1]; ++s) {
+          const std::uint32_t q = pl.incident[s] >> 1;
+          if (pl.incident[s] & 1u) {
+            sx -= pl.fx[q];
+            sy -= pl.fy[q];
+          } else {
+            sx += pl.fx[q];
+            sy += pl.fy[q];
+          }
+          st += pl.ft[q];
+        }
+        ASSERT_EQ(p.fx[i], sx) << threads << " " << pass << " " << i;
+        ASSERT_EQ(p.fy[i], sy) << threads << " " << pass << " " << i;
+        ASSERT_EQ(p.torque[i], -p.radius[i] * st) << threads << " " << pass << " " << i;
+        if (sx != 0.0) ++loaded;
+      }
+      EXPECT_GT(loaded, p.size() / 2);  // forces, not zeros on both sides
+    }
+    if (threads == 1) {
+      fx_one = sim.particles().fx;
+    } else {
+      EXPECT_EQ(sim.particles().fx, fx_one) << threads;
+    }
+  }
+}
+
 namespace {
 
 // A packing in scrambled order with unique masses (identity of a particle after re-sorts).

@@ -691,15 +691,18 @@ void Simulation::run(std::uint64_t n_steps) {
 }
 
 std::uint64_t Simulation::run_segment(std::uint64_t left) {
-  // Steps of one team of threads without a rebuild: per step the force pass (pairs, sums and the
-  // second half-kick) over the thread's range, a barrier, the particles waiting for another
-  // thread's pairs and the first half (kick, drift) of the next step, a barrier that also reduces
+  // Steps of one team of threads without a rebuild: per step one sweep over the thread's range —
+  // the pairs, the sums, the second half-kick and, disk by disk as each is complete, the first
+  // half (kick, drift) of the next step —, a barrier, the particles waiting for another thread's
+  // pairs (summed from the stored pair forces, kicked and drifted), a barrier that also reduces
   // the largest displacement for the rebuild decision (taken alike by every thread): two
-  // barriers per step instead of two fork/joins and a barrier. Returns the steps done: until the
-  // last step of run() (no first half after it) or a rebuild or sort is due (the next step's
-  // first half is then done). (Fusing the first half into the force pass, one sweep over the
-  // particles instead of two, ran at 0.9x the speed serially at N = 8000 and gained nothing on
-  // two threads: the sweeps stay separate.)
+  // barriers per step. Between the barriers the disks' positions and velocities live in their
+  // BodyCache lines only (one 64-byte line per disk and step instead of eight arrays); Particles
+  // is brought up to date at the end. Returns the steps done: until the last step of run() (no
+  // first half after it) or a rebuild or sort is due (the next step's first half is then done).
+  // (The fused sweep ran at 0.9x the speed of two sweeps in an earlier round, when it streamed
+  // ~25 arrays; with the BodyCache as the state it streams ~11, runs as fast as two sweeps and
+  // has 38 % fewer simulated L2 misses at N = 32 000: notes/dem.md.)
   if (!bodies_valid_) refresh_bodies();
   ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
   k.body = bodies_.data();

@@ -2,14 +2,18 @@
 // Frictional-disk DEM: velocity-Verlet (translation and rotation, LAMMPS nve/sphere ordering:
 // the contact forces see the half-step velocities) with Lees–Edwards simple shear or a rigid top
 // wall driven by a shear force. A step: one loop over the particles (kick and drift), then one
-// pass over the particles in blocks that evaluates the pairs (i, j > i) of a block and then sums
-// each particle's pairs in a fixed order, fused with the second half-kick (threads own
-// contiguous ranges of particles; one barrier for the particles whose pairs another thread
-// evaluated). run(n) (without a wall drive) keeps one team of threads between rebuilds: two
-// barriers per step instead of two fork/joins and a barrier; it gives the same result as
-// n × step() bit for bit. Results are bit-identical for any number of threads and a restored
-// snapshot continues bit-for-bit. The particles are re-sorted in cell order every sort_every
-// steps.
+// pass over the particles in blocks that evaluates the pairs (i, j > i) of a block, adding each
+// pair's force to both disks' sums (each disk's sum runs over its pairs in increasing pair
+// order), and then gives each complete disk its second half-kick (threads own contiguous ranges
+// of particles; the disks with a pair another thread evaluated are summed from stored pair
+// forces after one barrier). run(n) (without a wall drive) keeps one team of threads between
+// rebuilds and fuses the next step's kick and drift into the pass (one sweep per step, two
+// barriers, the disks' state in the one-line-per-disk BodyCache); it gives the same result as
+// n × step() bit for bit. The per-pair forces (PairList::fx, fy, ft) are those of the last
+// evaluation whenever the simulation is observed (after step(), run(), compute_forces()); inside
+// run() they are stored on its last step only. Results are bit-identical for any number of
+// threads and a restored snapshot continues bit-for-bit. The particles are re-sorted in cell
+// order every sort_every steps.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -77,7 +81,8 @@ struct Snapshot {
 };
 
 // The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
-// eight arrays): a copy of Particles kept current by the simulation (internal).
+// eight arrays): a copy of Particles kept current by the simulation, and inside run(n) the
+// disks' positions and velocities themselves (Particles updated at each rebuild) (internal).
 // `waits`: the disk has a pair evaluated by an earlier thread; its force is summed after the
 // barrier from the stored pair forces (the others' are accumulated in the pass).
 struct alignas(64) BodyCache {

@@ -11,6 +11,7 @@ returns a dict with the fields of the command's ``--json`` output.
     sweep                                   classified runs over a grid (sweep)
     spectrum                                power spectrum of a time series (spectrum)
     fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
+    fit_gamma_statistics                    Gamma from a stress-controlled run (fit gamma --from statistics)
     dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
 
 Runs return their series and states as NumPy arrays too, take ``observer`` callables, release
@@ -28,7 +29,7 @@ Model keyword arguments, accepted by every function that uses the model (default
     law_table                       table law: path of a file of (phi, a) rows
     negative_stress ['odd'] | 'reject'
     relaxation ['braked'] | 'absolute' | 'literal' | 'positive'
-    brake_width [0]                 braked: width of its rounded corners (0: sharp)
+    brake_width [1e-4]              braked: width of its rounded corners (0: sharp)
 Bad values raise ValueError with the same one-line message as the CLI.
 """
 from __future__ import annotations
@@ -473,6 +474,41 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
     return result
 
 
+def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot: Any = None, t_start: float = 0.0,
+                         transient: float = 100.0, phi: float = 0.7975, bc: str = "walls", length: float = 10.0,
+                         points: int = 65, plate_mass: float = 1.0, seed: int = 1, gamma_min: float = 1e-4,
+                         gamma_max: float = 1.0, scan_points: int = 13, use_frequency: bool = True,
+                         **model_kwargs: Any) -> dict:
+    """Fits Gamma to the statistics of a stress-controlled run at ``sigma`` (mean and standard
+    deviation of the mean strain rate, dominant frequency of its spectrum), as
+    ``rheochaos fit gamma --from statistics --json``: gamma, gamma_err, gamma_at_bound,
+    gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, converged, why, integrations,
+    statistics (name, data, data_err, model, model_err, pull), profile_gamma, profile_chi2, dt,
+    t, gdot, gdot_model, warnings.
+
+    ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled), or arrays ``t``,
+    ``gdot``; rows up to ``t_start`` are dropped. The model runs: ``phi``, ``bc``, ``length``,
+    ``points``, ``plate_mass``, the perturbation ``seed`` and the model keyword arguments
+    (except gamma), sampled as the data from ``transient`` on; Gamma is scanned over
+    [``gamma_min``, ``gamma_max``] with ``scan_points`` points, then refined by Brent's method.
+    Raises ValueError for bad input, FitError (with ``.result``) when the fit does not converge
+    (e.g. its minimum is at the end of the scan).
+    """
+    import numpy as np
+
+    if "gamma" in model_kwargs:
+        raise TypeError("fit_gamma_statistics fits gamma: it takes no gamma argument")
+    model_spec, _ = _split(dict(model_kwargs))
+    spec = _run_spec(phi=phi, sigma=sigma, bc=bc, length=length, points=points, plate_mass=plate_mass, seed=seed)
+    file = None if data is None else os.fspath(data)
+    arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot)]
+    result = _core._fit_gamma_statistics(model_spec, spec, file, *arrays, t_start, transient, gamma_min, gamma_max,
+                                         scan_points, use_frequency)
+    if not result["converged"]:
+        raise FitError("the Gamma fit did not converge: " + result["why"], result)
+    return result
+
+
 _DEM_DOC = """    System (None: the command's default): ``particles`` [2000] disks of diameters 0.7, 0.8,
     0.9, 1 at packing fraction ``phi`` [0.8] from ``seed`` [1], or the configuration file
     ``input``; contacts ``k`` [1], ``eta`` [1] (normal and tangential), ``mu`` [2],
@@ -531,7 +567,8 @@ def dem_shear(rate: Optional[float] = None, strain: Optional[float] = None, tran
 def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[float] = None,
                   transient: Optional[float] = None, sigmas: Optional[Sequence[float]] = None,
                   feedback_time: Optional[float] = None, time_per_point: Optional[float] = None,
-                  initial_rate: Optional[float] = None, particles: Optional[int] = None, phi: Optional[float] = None,
+                  initial_rate: Optional[float] = None, control_every: Optional[int] = None,
+                  particles: Optional[int] = None, phi: Optional[float] = None,
                   seed: Optional[int] = None, input: Optional[str] = None, k: Optional[float] = None,
                   eta: Optional[float] = None, mu: Optional[float] = None, clip_attractive: Optional[bool] = None,
                   dt: Optional[float] = None, skin: Optional[float] = None, threads: Optional[int] = None,
@@ -542,7 +579,8 @@ def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[floa
     completed point): the stress at imposed ``rates`` [1e-3, 3e-3, 1e-2, 3e-2, 0.1], each for
     ``strain`` [1] after ``transient`` [0.3] and continuing the last; or, with ``sigmas``, the
     rate at imposed stresses by rate feedback (d rate/dt = (sigma - sigma_xy)/``feedback_time``
-    [2], ``time_per_point`` [500], second half averaged, from ``initial_rate`` [1e-3]).
+    [2], every ``control_every`` [20] steps, ``time_per_point`` [500], second half averaged, from
+    ``initial_rate`` [1e-3]).
 
 {doc}
     """
@@ -550,7 +588,8 @@ def dem_flowcurve(rates: Optional[Sequence[float]] = None, strain: Optional[floa
         raise ValueError("give rates or sigmas, not both")
     return _dem("flowcurve", output, resume, force, observer, rates=rates, scan_strain=strain,
                 scan_transient=transient, sigmas=sigmas, scan_feedback_time=feedback_time,
-                time_per_point=time_per_point, scan_initial_rate=initial_rate, particles=particles, phi=phi,
+                time_per_point=time_per_point, scan_initial_rate=initial_rate, scan_control_every=control_every,
+                particles=particles, phi=phi,
                 seed=seed, input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
                 threads=threads, sample_every=sample_every, blocks=blocks)
 
@@ -560,6 +599,7 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
                amplitude: Optional[float] = None, angular_frequency: Optional[float] = None,
                t_end: Optional[float] = None, layer: Optional[float] = None, wall_mass: Optional[float] = None,
                feedback_time: Optional[float] = None, initial_rate: Optional[float] = None,
+               control_every: Optional[int] = None,
                particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
                input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
                mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
@@ -571,7 +611,8 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
     """Stress control sigma(t), as ``rheochaos dem stress --json``: a frozen rough bottom and a top
     wall (``layer`` [1.5] largest diameters thick, ``wall_mass`` [0: its disks']) driven by
     sigma Lx up to ``t_end`` [100]; or with ``feedback_time`` > 0 a Lees-Edwards cell whose rate
-    follows d rate/dt = (sigma - sigma_xy)/feedback_time from ``initial_rate``. The drive
+    follows d rate/dt = (sigma - sigma_xy)/feedback_time from ``initial_rate``, updated every
+    ``control_every`` [20] steps (its own clock: ``sample_every`` does not change the run). The drive
     ``drive`` constant | step | ramp | oscillation: ``sigma`` [0.01] (before the change; the
     mean of an oscillation), ``sigma_final``, ``t_change``, ``ramp_duration``, ``cycles``,
     ``amplitude``, ``angular_frequency``. ``checkpoint_time``: checkpoint every this time.
@@ -581,7 +622,8 @@ def dem_stress(sigma: Optional[float] = None, drive: Optional[str] = None, sigma
     return _dem("stress", output, resume, force, observer, sigma=sigma, drive=drive, sigma_final=sigma_final,
                 t_change=t_change, ramp_duration=ramp_duration, cycles=cycles, amplitude=amplitude,
                 angular_frequency=angular_frequency, t_end=t_end, layer=layer, wall_mass=wall_mass,
-                feedback_time=feedback_time, initial_rate=initial_rate, particles=particles, phi=phi, seed=seed,
+                feedback_time=feedback_time, initial_rate=initial_rate, control_every=control_every,
+                particles=particles, phi=phi, seed=seed,
                 input=input, k=k, eta=eta, mu=mu, clip_attractive=clip_attractive, dt=dt, skin=skin,
                 threads=threads, sample_every=sample_every, blocks=blocks, checkpoint_every=checkpoint_time,
                 fields_every=fields_every, field_bins=field_bins, map_cells=map_cells)
@@ -727,6 +769,6 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
-           "fit_flowcurve", "fit_gamma", "FitError",
+           "fit_flowcurve", "fit_gamma", "fit_gamma_statistics", "FitError",
            "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "dem_export_lammps",
            "dem_lammps_thermo", "sweep"]

@@ -214,6 +214,7 @@ struct ForcePass {
   TangentialCundallStrack tangential;
   double dt, hdt;
   bool update_history, kick;
+  bool record;  // store every pair's force (else only those of waiting particles' pairs)
   Box box;
   const std::uint32_t *first, *second, *off, *inc, *rows;
   double *xi, *pfx, *pfy, *pft;
@@ -224,6 +225,7 @@ struct ForcePass {
   const Group* grp;
   double *dx, *dy;  // displacements since the last build, relative to the affine flow
   BodyCache* body;  // the pair loop's copy of the disks (nullptr: not kept current)
+  bool body_state = false;  // body holds x, y, vx, vy, ω (run(n)); Particles is updated at the end
 };
 
 // The first half of the next step for one particle: half-kick with its force, drift, and the
@@ -235,62 +237,94 @@ struct Drift {
   Box box;
   double dt, hdt, flow, y_ref, wall_v;
 };
+// kBody: the disk's position, velocities, mass and group are read from and written to its
+// BodyCache line (run(n), where that copy is the state and Particles is brought up to date at the
+// end of a segment: one line per disk instead of eight arrays); else to Particles, with the copy
+// refreshed if kept.
+template <bool kBody>
 inline double kick_drift(const ForcePass& k, const Drift& d, std::ptrdiff_t i) {
-  double* const x = k.x;
-  double* const y = k.y;
-  double* const vx = k.vx;
-  double* const vy = k.vy;
-  double* const om = k.om;
-  double* const dx = k.dx;
-  double* const dy = k.dy;
+  BodyCache* const b = k.body != nullptr ? k.body + i : nullptr;
+  double& x = kBody ? b->x : k.x[i];
+  double& y = kBody ? b->y : k.y[i];
+  double& vx = kBody ? b->vx : k.vx[i];
+  double& vy = kBody ? b->vy : k.vy[i];
+  double& om = kBody ? b->omega : k.om[i];
+  const Group group = kBody ? b->group : k.grp[i];
+  double& dx = k.dx[i];
+  double& dy = k.dy[i];
   const double dt = d.dt, hdt = d.hdt;
   const Box& box = d.box;
-  if (k.grp[i] == Group::free) {
-    const double im = 1.0 / k.mass[i];
-    vx[i] += k.fx[i] * im * hdt;
-    vy[i] += k.fy[i] * im * hdt;
-    om[i] += k.tq[i] / k.inertia[i] * hdt;
-    const double sx = vx[i] * dt;
-    const double sy = vy[i] * dt;
-    double xn = x[i] + sx;
-    double yn = y[i] + sy;
-    dx[i] += sx - d.flow * (y[i] - d.y_ref) * dt;
-    dy[i] += sy;
+  if (group == Group::free) {
+    const double im = 1.0 / (kBody ? b->mass : k.mass[i]);
+    vx += k.fx[i] * im * hdt;
+    vy += k.fy[i] * im * hdt;
+    om += k.tq[i] / k.inertia[i] * hdt;
+    const double sx = vx * dt;
+    const double sy = vy * dt;
+    double xn = x + sx;
+    double yn = y + sy;
+    dx += sx - d.flow * (y - d.y_ref) * dt;
+    dy += sy;
     if (box.periodic_y) {
       const double jump = box.rate * box.ly;
       if (yn >= box.ly) {
         yn -= box.ly;
         xn -= box.shift;
-        vx[i] -= jump;
+        vx -= jump;
       } else if (yn < 0.0) {
         yn += box.ly;
         xn += box.shift;
-        vx[i] += jump;
+        vx += jump;
       }
       if (yn >= box.ly) yn = 0.0;
     }
-    x[i] = wrap(xn, box.lx);
-    y[i] = yn;
-  } else if (k.grp[i] == Group::wall) {
-    vx[i] = d.wall_v;
-    vy[i] = 0.0;
-    om[i] = 0.0;
-    dx[i] += (d.wall_v - d.flow * (y[i] - d.y_ref)) * dt;
-    x[i] = wrap(x[i] + d.wall_v * dt, box.lx);
+    x = wrap(xn, box.lx);
+    y = yn;
+  } else if (group == Group::wall) {
+    vx = d.wall_v;
+    vy = 0.0;
+    om = 0.0;
+    dx += (d.wall_v - d.flow * (y - d.y_ref)) * dt;
+    x = wrap(x + d.wall_v * dt, box.lx);
   }
-  if (k.body != nullptr) {
-    BodyCache& b = k.body[i];
-    b.x = x[i];
-    b.y = y[i];
-    b.vx = vx[i];
-    b.vy = vy[i];
-    b.omega = om[i];
+  k.fx[i] = 0.0;  // the next pass accumulates the forces from zero
+  k.fy[i] = 0.0;
+  k.tq[i] = 0.0;
+  if (!kBody && b != nullptr) {
+    b->x = x;
+    b->y = y;
+    b->vx = vx;
+    b->vy = vy;
+    b->omega = om;
   }
-  return dx[i] * dx[i] + dy[i] * dy[i];
+  return dx * dx + dy * dy;
 }
 
-// The sum over particle i's pairs in increasing pair order (fixed: independent of threads),
-// fused with the second half-kick of velocity Verlet.
+// The second half-kick of velocity Verlet for particle i, whose force (fx, fy) and the sum of
+// its tangential forces (st) are complete.
+inline void finish_kick(const ForcePass& k, std::ptrdiff_t i, double sx, double sy, double st) {
+  const BodyCache& b = k.body[i];
+  const double t = -b.radius * st;
+  k.fx[i] = sx;
+  k.fy[i] = sy;
+  k.tq[i] = t;
+  if (k.kick && b.group == Group::free) {
+    const double im = 1.0 / b.mass;
+    if (k.body_state) {  // no later pair of this pass reads the disk (its pairs are all done)
+      BodyCache& bw = k.body[i];
+      bw.vx += sx * im * k.hdt;
+      bw.vy += sy * im * k.hdt;
+      bw.omega += t / k.inertia[i] * k.hdt;
+    } else {
+      k.vx[i] += sx * im * k.hdt;
+      k.vy[i] += sy * im * k.hdt;
+      k.om[i] += t / k.inertia[i] * k.hdt;
+    }
+  }
+}
+
+// The sum over a waiting particle's pairs from the stored pair forces, in increasing pair order
+// (the order in which the pass accumulates every other particle's), and its second half-kick.
 inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
   double sx = 0.0, sy = 0.0, st = 0.0;
   const std::uint32_t* const inc = k.inc;
@@ -309,94 +343,135 @@ inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
     }
     st += pft[q];
   }
-  const double t = -k.rad[i] * st;
-  k.fx[i] = sx;
-  k.fy[i] = sy;
-  k.tq[i] = t;
-  if (k.kick && k.grp[i] == Group::free) {
-    const double im = 1.0 / k.mass[i];
-    k.vx[i] += sx * im * k.hdt;
-    k.vy[i] += sy * im * k.hdt;
-    k.om[i] += t / k.inertia[i] * k.hdt;
-  }
+  finish_kick(k, i, sx, sy, st);
 }
 
-// Particles [lo, hi) in blocks of 32: the pairs with first in the block (one flat loop), then
-// each particle's sum and kick — all pairs of particle i are done by then (a pair (a, i) has
-// a < i, and no later pair reads i) — except for particles with a pair before pair q_lo
-// (computed by another thread), which are appended to `waiting`. (A branch-free contact loop,
-// computing every listed pair and selecting, ran at 0.6× this speed: more instructions cost
-// more than the mispredicted contact/sliding branches save.)
-// `waiting` may be nullptr (the waiting particles are known already).
-void force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::uint32_t q_lo,
-                std::vector<std::ptrdiff_t>* waiting) {
-  const std::uint32_t* const first = k.first;
+// Particles [lo, hi) in blocks of 32: the pairs (i, j > i) of the block's particles in pair
+// order, each pair's force added to both particles' sums (p.fx, p.fy, and Σ F_t in p.torque;
+// zero at the start of the pass), then each particle's torque and second half-kick — all pairs
+// of particle i are done by then (a pair (a, i) has a < i, and no later pair reads i). Every
+// particle's sum thus runs over its pairs in increasing pair order, whatever the threads (and as
+// the gather from stored pair forces did before). A thread writes the sums of its own particles
+// only: a particle with a pair evaluated by an earlier thread (`waits`, all of whose pairs have
+// their forces stored) is summed after the barrier by gather_kick. The pair forces of the other
+// pairs are stored only where `record` (the last step of run(), step(), compute_forces): they
+// are observable only between steps (measure, fields, snapshots), and not storing them spares
+// the pass 24 bytes per pair written and read back. (A branch-free contact loop, computing every
+// listed pair and selecting, ran at 0.6× this speed: more instructions cost more than the
+// mispredicted contact/sliding branches save.)
+double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const Drift* drift) {
   const std::uint32_t* const second = k.second;
-  const std::uint32_t* const off = k.off;
-  const std::uint32_t* const inc = k.inc;
   const std::uint32_t* const rows = k.rows;
   double* const xi = k.xi;
   double* const pfx = k.pfx;
   double* const pfy = k.pfy;
   double* const pft = k.pft;
+  double* const fx = k.fx;
+  double* const fy = k.fy;
+  double* const tq = k.tq;
   std::uint8_t* const state = k.state;
   const BodyCache* const body = k.body;
   const Box box = k.box;
   const double dt = k.dt;
   const bool update_history = k.update_history;
+  const bool record = k.record;
+  double max2 = 0.0;
   constexpr std::ptrdiff_t block = 32;
   for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
-    const std::uint32_t q1 = rows[b1];
-    for (std::uint32_t q = rows[b0]; q < q1; ++q) {
-      const BodyCache& bi = body[first[q]];
-      const BodyCache& bj = body[second[q]];
-      const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
-      const double r2 = g.dx * g.dx + g.dy * g.dy;
-      const double rs = bi.radius + bj.radius;
-      if (r2 >= rs * rs) {
-        // (skipping these stores where the pair was apart already, to keep its lines clean, ran
-        // at 0.9x the speed at N = 8000)
-        if (update_history) xi[q] = 0.0;
-        state[q] = 0;
-        pfx[q] = 0.0;
-        pfy[q] = 0.0;
-        pft[q] = 0.0;
-        continue;
+    for (std::ptrdiff_t i = b0; i < b1; ++i) {
+      const BodyCache& bi = body[i];
+      const bool own_i = bi.waits == 0;
+      double sx = fx[i], sy = fy[i], st = tq[i];
+      const std::uint32_t q1 = rows[i + 1];
+      for (std::uint32_t q = rows[i]; q < q1; ++q) {
+        const std::uint32_t j = second[q];
+        const BodyCache& bj = body[j];
+        const bool store = record || !own_i || bj.waits != 0;
+        const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
+        const double r2 = g.dx * g.dx + g.dy * g.dy;
+        const double rs = bi.radius + bj.radius;
+        if (r2 >= rs * rs) {
+          // (skipping these stores where the pair was apart already, to keep its lines clean, ran
+          // at 0.9x the speed at N = 8000)
+          if (update_history) xi[q] = 0.0;
+          state[q] = 0;
+          if (store) {
+            pfx[q] = 0.0;
+            pfy[q] = 0.0;
+            pft[q] = 0.0;
+          }
+          continue;
+        }
+        const double r = std::sqrt(r2);
+        const double inv_r = 1.0 / r;
+        const double nx = g.dx * inv_r;
+        const double ny = g.dy * inv_r;
+        const double overlap = rs - r;
+        const double dvx = bi.vx - bj.vx + g.dvx;
+        const double dvy = bi.vy - bj.vy;
+        const double vn = dvx * nx + dvy * ny;
+        const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
+        double meff;
+        if (bi.group == Group::free && bj.group == Group::free) {
+          meff = bi.mass * bj.mass / (bi.mass + bj.mass);
+        } else {
+          meff = (bi.group == Group::free) ? bi.mass : bj.mass;
+        }
+        const double fn = k.normal.force(overlap, vn, meff);
+        bool sliding = false;
+        double spring = xi[q];
+        const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
+        if (update_history) xi[q] = spring;
+        const double px = fn * nx - ft * ny;
+        const double py = fn * ny + ft * nx;
+        state[q] = sliding ? 2 : 1;
+        if (store) {
+          pfx[q] = px;
+          pfy[q] = py;
+          pft[q] = ft;
+        }
+        sx += px;
+        sy += py;
+        st += ft;
+        if (bj.waits == 0) {
+          fx[j] -= px;
+          fy[j] -= py;
+          tq[j] += ft;
+        }
       }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = g.dx * inv_r;
-      const double ny = g.dy * inv_r;
-      const double overlap = rs - r;
-      const double dvx = bi.vx - bj.vx + g.dvx;
-      const double dvy = bi.vy - bj.vy;
-      const double vn = dvx * nx + dvy * ny;
-      const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
-      double meff;
-      if (bi.group == Group::free && bj.group == Group::free) {
-        meff = bi.mass * bj.mass / (bi.mass + bj.mass);
-      } else {
-        meff = (bi.group == Group::free) ? bi.mass : bj.mass;
+      if (own_i) {
+        fx[i] = sx;
+        fy[i] = sy;
+        tq[i] = st;
       }
-      const double fn = k.normal.force(overlap, vn, meff);
-      bool sliding = false;
-      double spring = xi[q];
-      const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
-      if (update_history) xi[q] = spring;
-      pfx[q] = fn * nx - ft * ny;
-      pfy[q] = fn * ny + ft * nx;
-      pft[q] = ft;
-      state[q] = sliding ? 2 : 1;
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
-      if (off[i] < off[i + 1] && (inc[off[i]] >> 1) < q_lo) {
-        if (waiting != nullptr) waiting->push_back(i);  // (nullptr: already known)
-      } else {
-        gather_kick(k, i);
-      }
+      if (body[i].waits != 0) continue;
+      finish_kick(k, i, fx[i], fy[i], tq[i]);
+      if (drift != nullptr) max2 = std::max(max2, kick_drift<true>(k, *drift, i));
     }
   }
+  return max2;
+}
+
+// The particles of [lo, hi) with a pair evaluated by an earlier thread (their first pair, the
+// one with the smallest index, comes before the range's first pair rows[lo]): marked `waits`
+// and listed in `waiting`; the others' marks cleared. Their sums are zeroed with the others'.
+void mark_waiting(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::vector<std::ptrdiff_t>& waiting) {
+  waiting.clear();
+  const std::uint32_t q_lo = k.rows[lo];
+  for (std::ptrdiff_t i = lo; i < hi; ++i) {
+    const bool w = k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo;
+    k.body[i].waits = w ? 1 : 0;
+    if (w) waiting.push_back(i);
+  }
+}
+
+void zero_sums(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  std::fill(k.fx + lo, k.fx + hi, 0.0);
+  std::fill(k.fy + lo, k.fy + hi, 0.0);
+  std::fill(k.tq + lo, k.tq + hi, 0.0);
 }
 
 }  // namespace
@@ -413,6 +488,7 @@ ForcePass make_pass(const SimulationSettings& settings, const Box& box, PairList
                    0.5 * settings.dt,
                    update_history,
                    kick,
+                   true,
                    box,
                    pairs.first.data(),
                    pairs.second.data(),
@@ -482,6 +558,7 @@ int Simulation::team_size() const {
 }
 
 void Simulation::refresh_bodies() {
+  waits_marked_ = false;
   const std::size_t n = p_.size();
   bodies_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -500,6 +577,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
   // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
   if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
+  bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
@@ -510,12 +588,19 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
-    force_pass(k, lo, hi, rows[lo], &waiting);
+    zero_sums(k, lo, hi);
+    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
+    if (team > 1) {
+#pragma omp barrier
+    }
+    (void)force_pass(k, lo, hi, nullptr);
     if (team > 1) {
 #pragma omp barrier
       for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
     }
+    if (t == 0) marked = team > 1;
   }  // omp parallel
+  waits_marked_ = marked;
   wall_force_ = 0.0;
   if (wall_.enabled) {
     const Group* grp = p_.group.data();
@@ -550,7 +635,7 @@ void Simulation::integrate_first_half() {
   const int nt = team_size();
   (void)nt;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift(k, d, i));
+  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift<false>(k, d, i));
   max_disp_ = std::sqrt(max2);
   time_ += dt;
   if (box_.periodic_y) strain_ += box_.rate * dt;
@@ -606,15 +691,18 @@ void Simulation::run(std::uint64_t n_steps) {
 }
 
 std::uint64_t Simulation::run_segment(std::uint64_t left) {
-  // Steps of one team of threads without a rebuild: per step the force pass (pairs, sums and the
-  // second half-kick) over the thread's range, a barrier, the particles waiting for another
-  // thread's pairs and the first half (kick, drift) of the next step, a barrier that also reduces
+  // Steps of one team of threads without a rebuild: per step one sweep over the thread's range —
+  // the pairs, the sums, the second half-kick and, disk by disk as each is complete, the first
+  // half (kick, drift) of the next step —, a barrier, the particles waiting for another thread's
+  // pairs (summed from the stored pair forces, kicked and drifted), a barrier that also reduces
   // the largest displacement for the rebuild decision (taken alike by every thread): two
-  // barriers per step instead of two fork/joins and a barrier. Returns the steps done: until the
-  // last step of run() (no first half after it) or a rebuild or sort is due (the next step's
-  // first half is then done). (Fusing the first half into the force pass, one sweep over the
-  // particles instead of two, ran at 0.9x the speed serially at N = 8000 and gained nothing on
-  // two threads: the sweeps stay separate.)
+  // barriers per step. Between the barriers the disks' positions and velocities live in their
+  // BodyCache lines only (one 64-byte line per disk and step instead of eight arrays); Particles
+  // is brought up to date at the end. Returns the steps done: until the last step of run() (no
+  // first half after it) or a rebuild or sort is due (the next step's first half is then done).
+  // (The fused sweep ran at 0.9x the speed of two sweeps in an earlier round, when it streamed
+  // ~25 arrays; with the BodyCache as the state it streams ~11, runs as fast as two sweeps and
+  // has 38 % fewer simulated L2 misses at N = 32 000: notes/dem.md.)
   if (!bodies_valid_) refresh_bodies();
   ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
   k.body = bodies_.data();
@@ -632,6 +720,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   std::vector<const std::vector<std::ptrdiff_t>*> published(static_cast<std::size_t>(nt));
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
+  bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
     int t = 0, team = 1;
@@ -643,10 +732,17 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     std::vector<std::ptrdiff_t>& waiting = list.get();
     const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
     // The waiting particles (all in the later threads' ranges) are the same at every step of the
-    // segment: found in its first pass, then shared out evenly among the threads after the
+    // segment: found before its first pass, then shared out evenly among the threads after the
     // barrier (each is touched by one thread only between the two barriers).
+    zero_sums(k, lo, hi);  // (zero already after the first half; kept for robustness)
+    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
+    published[static_cast<std::size_t>(t)] = &waiting;
+    if (team > 1) {  // the marks are read by the other threads' passes
+#pragma omp barrier
+    }
     std::vector<std::ptrdiff_t> share;
     ForcePass pass = k;
+    pass.body_state = true;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
     double affine = affine_since_build_;
     std::uint64_t steps = 0;
@@ -655,8 +751,8 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       const bool last = steps + 1 == left;
       d.box.shift = next_shift(pass.box, dt);
       double mine = 0.0;
-      force_pass(pass, lo, hi, rows[lo], steps == 0 ? &waiting : nullptr);
-      if (steps == 0) published[static_cast<std::size_t>(t)] = &waiting;
+      pass.record = last;  // the pair forces are observable after run() only
+      mine = force_pass(pass, lo, hi, last ? nullptr : &d);
       if (team > 1) {
 #pragma omp barrier
       }
@@ -675,17 +771,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       }
       for (const std::ptrdiff_t i : share) {
         gather_kick(pass, i);
-        if (!last) mine = std::max(mine, kick_drift(pass, d, i));
-      }
-      if (!last) {  // the first half of the next step for the thread's other particles
-        std::size_t w = 0;  // the thread's own waiting particles (increasing) are in the shares
-        for (std::ptrdiff_t i = lo; i < hi; ++i) {
-          if (w < waiting.size() && waiting[w] == i) {
-            ++w;
-            continue;
-          }
-          mine = std::max(mine, kick_drift(pass, d, i));
-        }
+        if (!last) mine = std::max(mine, kick_drift<true>(pass, d, i));
       }
       ++steps;
       if (last) break;
@@ -702,10 +788,19 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     if (team > 1) {  // the lists in `published` are read until every thread is here
 #pragma omp barrier
     }
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {  // Particles up to date (the shares' disks too)
+      const BodyCache& b = k.body[i];
+      k.x[i] = b.x;
+      k.y[i] = b.y;
+      k.vx[i] = b.vx;
+      k.vy[i] = b.vy;
+      k.om[i] = b.omega;
+    }
     if (t == 0) {
       done = steps;
       max2 = reduced;
       shift = pass.box.shift;
+      marked = team > 1;
     }
   }  // omp parallel
   // the clock, in the order step() advances it
@@ -719,6 +814,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   box_.shift = shift;
   if (drifted || done > 1) max_disp_ = std::sqrt(max2);
   steps_ += done;
+  waits_marked_ = marked;
   wall_force_ = 0.0;
   return done;
 }

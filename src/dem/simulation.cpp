@@ -526,6 +526,23 @@ std::ptrdiff_t split_at(const std::uint32_t* rows, std::ptrdiff_t n, int part, i
   return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
 }
 
+// The calling thread's number, the team's size and the particles [lo, hi) it owns (split_at);
+// called inside a parallel region.
+struct ThreadSlice {
+  int thread = 0, team = 1;
+  std::ptrdiff_t lo = 0, hi = 0;
+};
+ThreadSlice thread_slice(const std::uint32_t* rows, std::ptrdiff_t n) {
+  ThreadSlice s;
+#ifdef _OPENMP
+  s.thread = omp_get_thread_num();
+  s.team = omp_get_num_threads();
+#endif
+  s.lo = split_at(rows, n, s.thread, s.team);
+  s.hi = split_at(rows, n, s.thread + 1, s.team);
+  return s;
+}
+
 // The Lees–Edwards shift one step later.
 double next_shift(const Box& b, double dt) {
   const double ds = b.rate * b.ly * dt;
@@ -580,14 +597,9 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
-    int t = 0, team = 1;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-    team = omp_get_num_threads();
-#endif
+    const auto [t, team, lo, hi] = thread_slice(rows, n);
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
-    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
     zero_sums(k, lo, hi);
     if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
     if (team > 1) {
@@ -723,14 +735,9 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
-    int t = 0, team = 1;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-    team = omp_get_num_threads();
-#endif
+    const auto [t, team, lo, hi] = thread_slice(rows, n);
     WaitingList list(waiting_[static_cast<std::size_t>(t)]);
     std::vector<std::ptrdiff_t>& waiting = list.get();
-    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
     // The waiting particles (all in the later threads' ranges) are the same at every step of the
     // segment: found before its first pass, then shared out evenly among the threads after the
     // barrier (each is touched by one thread only between the two barriers).

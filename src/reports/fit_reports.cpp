@@ -89,7 +89,11 @@ nlohmann::json to_json(const fit::FlowCurveFit& fit, const fit::PowerLawFit* law
   return j;
 }
 
-nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& data) {
+namespace {
+
+// The fields both Γ fits (step response, run statistics) report alike.
+template <class GammaFitResult>
+nlohmann::json gamma_fit_fields(const GammaFitResult& fit, const std::vector<double>& t, const std::vector<double>& gdot) {
   nlohmann::json j;
   add(j, "gamma", fit.gamma);
   j["gamma_at_bound"] = fit.gamma.at_bound;
@@ -98,34 +102,31 @@ nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& da
   j["chi2"] = number_or_null(fit.chi2);
   j["chi2_dof"] = number_or_null(fit.chi2_dof);
   j["dof"] = fit.dof;
-  j["points"] = fit.points;
-  j["errors_given"] = fit.errors_given;
   j["converged"] = fit.converged;
   j["why"] = fit.why;
   j["integrations"] = fit.integrations;
-  j["t"] = numbers(data.t);
-  j["gdot"] = numbers(data.gdot);
+  j["t"] = numbers(t);
+  j["gdot"] = numbers(gdot);
   j["gdot_model"] = numbers(fit.model_gdot);
-  j["residuals"] = numbers(fit.residuals);
   j["warnings"] = fit.warnings;
   return j;
 }
 
+}  // namespace
+
+nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& data) {
+  nlohmann::json j = gamma_fit_fields(fit, data.t, data.gdot);
+  j["points"] = fit.points;
+  j["errors_given"] = fit.errors_given;
+  j["residuals"] = numbers(fit.residuals);
+  return j;
+}
+
 nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeriesData& data) {
-  nlohmann::json j;
-  add(j, "gamma", fit.gamma);
-  j["gamma_at_bound"] = fit.gamma.at_bound;
-  j["gamma_profile_lo"] = number_or_null(fit.profile_lo);
-  j["gamma_profile_hi"] = number_or_null(fit.profile_hi);
+  nlohmann::json j = gamma_fit_fields(fit, data.t, data.gdot);
   j["delta_chi2"] = fit.delta_chi2;
   j["rugged"] = fit.rugged;
   j["smoothed"] = fit.smoothed;
-  j["chi2"] = number_or_null(fit.chi2);
-  j["chi2_dof"] = number_or_null(fit.chi2_dof);
-  j["dof"] = fit.dof;
-  j["converged"] = fit.converged;
-  j["why"] = fit.why;
-  j["integrations"] = fit.integrations;
   nlohmann::json statistics = nlohmann::json::array();
   for (const auto& s : fit.statistics) {
     statistics.push_back({{"name", s.name}, {"data", number_or_null(s.data)}, {"data_err", number_or_null(s.data_err)},
@@ -138,10 +139,6 @@ nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeries
   j["profile_gamma"] = numbers(gamma);
   j["profile_chi2"] = numbers(chi2);
   j["dt"] = number_or_null(fit.dt);
-  j["t"] = numbers(data.t);
-  j["gdot"] = numbers(data.gdot);
-  j["gdot_model"] = numbers(fit.model_gdot);
-  j["warnings"] = fit.warnings;
   return j;
 }
 

@@ -2,7 +2,6 @@
 // more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
 // rheochaos fit gamma FILE: Γ from a time series of the response to a stress step, or from the
 // statistics of a stress-controlled run (--from statistics).
-#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
@@ -10,6 +9,7 @@
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/options/fit_options.hpp"
 #include "rheochaos/recording/fit_files.hpp"
+#include "rheochaos/recording/flow_curve_fit_directory.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "rheochaos/reports/run_text.hpp"
 
@@ -63,15 +63,7 @@ int run(const FitFlowCurveOptions& o) {
   }
   const fit::FlowCurveStudy s = fit::study_flow_curves(data, r.study());
   const auto j = reports::to_json(s.flow, s.law_or_null(), s.units);
-  if (!o.common.output_dir.empty()) {
-    const auto dir = prepare_output_dir(o.common.output_dir);
-    write_json_file(dir / "fit.json", j);
-    recording::write_residuals(dir / "residuals.csv", data, s.flow);
-    if (s.units && (s.law || data.size() == 1)) {
-      std::ofstream(dir / "model.toml") << fit::model_file_text(s.flow, s.law_or_null(), *s.units,
-                                                                 {"rheochaos fit flowcurve: read with --config FILE"});
-    }
-  }
+  if (!o.common.output_dir.empty()) recording::write_flow_curve_fit_directory(o.common.output_dir, j.dump(2), data, s);
   print_result(o.common, j, fit::report_text(s.flow, s.law_or_null(), s.units));
   if (!s.flow.valid_model()) {
     std::cerr << "rheochaos: error: " << (s.flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + s.flow.why)

@@ -15,6 +15,7 @@
 #include "rheochaos/fit/gamma_fit.hpp"
 #include "rheochaos/fit/gamma_statistics_fit.hpp"
 #include "rheochaos/recording/fit_files.hpp"
+#include "rheochaos/recording/flow_curve_fit_directory.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "run_spec.hpp"
 
@@ -77,7 +78,8 @@ void bind_fit(py::module_& m) {
   m.def(
       "_fit_flowcurve",
       [](const std::vector<CurveInput>& curves, bool ignore_errors, bool drop_unestimated, bool no_law,
-         std::optional<double> density, std::optional<double> jammed_below, std::optional<double> constraint_tolerance) {
+         std::optional<double> density, std::optional<double> jammed_below, std::optional<double> constraint_tolerance,
+         std::optional<std::string> output) {
         if (curves.empty()) throw std::invalid_argument("no flow curve given");
         std::vector<fit::FlowCurveData> data;
         std::size_t dropped = 0;
@@ -89,13 +91,15 @@ void bind_fit(py::module_& m) {
           py::gil_scoped_release release;
           s = fit::study_flow_curves(data, settings);
         }
-        auto result = to_python(reports::to_json(s->flow, s->law_or_null(), s->units)).cast<py::dict>();
+        const auto report = reports::to_json(s->flow, s->law_or_null(), s->units);
+        if (output) recording::write_flow_curve_fit_directory(*output, report.dump(2), data, *s);
+        auto result = to_python(report).cast<py::dict>();
         result["valid_model"] = s->flow.valid_model();
         result["dropped_unestimated"] = dropped;
         return result;
       },
       py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"),
-      py::arg("jammed_below"), py::arg("constraint_tolerance"));
+      py::arg("jammed_below"), py::arg("constraint_tolerance"), py::arg("output"));
 
   m.def(
       "_fit_gamma",

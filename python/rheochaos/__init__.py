@@ -403,7 +403,8 @@ def _curve_input(curve: Any, phi: Optional[float]) -> Any:
 
 def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, ignore_errors: bool = False,
                   drop_unestimated: bool = False, no_law: bool = False, density: Optional[float] = None,
-                  jammed_below: Optional[float] = None, constraint_tolerance: Optional[float] = None) -> dict:
+                  jammed_below: Optional[float] = None, constraint_tolerance: Optional[float] = None,
+                  output: Optional[Union[str, os.PathLike]] = None) -> dict:
     """Fits the flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2 to measured curves, a per
     curve and b, c shared, as ``rheochaos fit flowcurve --json``: sources, phi, a, a_err, b,
     b_err, c, c_err, sigma_c, chi2, chi2_dof, dof, points, converged, why, correlation,
@@ -420,8 +421,10 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
     flags, or every point with rate <= ``jammed_below``) enter as constraints g(sigma) <= 0 held
     to ``constraint_tolerance`` (default 1e-3 x the median flowing rate), as ``--jammed-below``
     and ``--constraint-tolerance``; the result lists them (``constraints``,
-    ``active_constraints``). Raises ValueError for bad data, FitError (with ``.result``) when
-    the fit gives no valid model.
+    ``active_constraints``). ``output``: a directory to write as ``--output`` does (fit.json,
+    residuals.csv, model.toml; the residual plot: ``rheochaos_plot/flow_curve_fit.py DIR``),
+    also when the fit gives no valid model. Raises ValueError for bad data, FitError (with
+    ``.result``) when the fit gives no valid model.
     """
     import warnings
 
@@ -434,7 +437,7 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
             raise ValueError(f"phi given {len(phi)} times for {len(curves)} curves (give it once per curve, in order)")
     inputs = [_curve_input(c, None if phi is None else phi[k]) for k, c in enumerate(curves)]
     result = _core._fit_flowcurve(inputs, bool(ignore_errors), bool(drop_unestimated), bool(no_law), density,
-                                  jammed_below, constraint_tolerance)
+                                  jammed_below, constraint_tolerance, None if output is None else os.fspath(output))
     if result["dropped_unestimated"]:
         warnings.warn(f"dropped {result['dropped_unestimated']} point(s) whose error is nan", stacklevel=2)
     if not result["valid_model"]:

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import rheochaos
@@ -65,3 +66,41 @@ def test_importing_the_plotting_modules_keeps_the_callers_backend():
     r = subprocess.run([sys.executable, "-c", code, str(package), *modules], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "svg", f"a plotting module changed the backend to {r.stdout.strip()}"
+
+
+def test_flow_curve_fit_directory_and_residual_plot(tmp_path, cli_run):
+    """fit_flowcurve(output=DIR) writes the directory `fit flowcurve --output` writes (the same
+    fit.json), residuals.csv holds the fit's normalised residuals, and the residual plot is
+    drawn from it; a directory without a fit is refused in one line."""
+    import csv
+    import json
+
+    rng = np.random.default_rng(3)
+    curves, files = [], []
+    for k, (phi, a) in enumerate([(0.78, 0.9), (0.79, 0.65), (0.80, 0.45)]):
+        sigma = np.logspace(-2.5, 0.3, 14)
+        err = 0.01 * (a * np.sqrt(sigma) + sigma ** 2)
+        gdot = a * np.sqrt(sigma) - 1.0 * sigma + 1.0 * sigma ** 2 + err * rng.standard_normal(sigma.size)
+        path = tmp_path / f"curve{k}.csv"
+        with open(path, "w") as f:
+            f.write(f"# phi: {phi}\nsigma,gdot,gdot_err\n")
+            f.writelines(f"{s!r},{g!r},{e!r}\n" for s, g, e in zip(sigma, gdot, err))
+        files.append(path)
+    py_dir, cli_dir = tmp_path / "py", tmp_path / "cli"
+    result = rheochaos.fit_flowcurve(files, output=py_dir)
+    assert sorted(p.name for p in py_dir.iterdir()) == ["fit.json", "model.toml", "residuals.csv"]
+    assert json.loads((py_dir / "fit.json").read_text())["a"] == result["a"]
+    with open(py_dir / "residuals.csv") as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    assert [float(r["residual"]) for r in rows] == pytest.approx([x for s in result["residuals"] for x in s], rel=1e-12)
+    r = cli_run("fit", "flowcurve", *map(str, files), "--output", str(cli_dir))
+    assert r.returncode == 0, r.stderr
+    assert json.loads((cli_dir / "fit.json").read_text()) == json.loads((py_dir / "fit.json").read_text())
+
+    script = Path(__file__).resolve().parents[1] / "rheochaos_plot" / "flow_curve_fit.py"
+    r = subprocess.run([sys.executable, str(script), str(py_dir)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    png = Path(r.stdout.strip())
+    assert png == py_dir / "residuals.png" and png.stat().st_size > 10000
+    bad = subprocess.run([sys.executable, str(script), str(tmp_path)], capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "fit.json" in bad.stderr and "Traceback" not in bad.stderr

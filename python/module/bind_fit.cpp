@@ -105,7 +105,7 @@ void bind_fit(py::module_& m) {
       "_fit_gamma",
       [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
          std::optional<InputArray> t, std::optional<InputArray> gdot, std::optional<InputArray> gdot_err,
-         double sigma_before, double t_step, double gamma_min, double gamma_max) {
+         double sigma_before, double t_step, double gamma_min, double gamma_max, const std::string& error_model) {
         fit::StepExperiment e;
         e.run = to_run(model, spec);
         e.sigma_before = sigma_before;
@@ -130,6 +130,7 @@ void bind_fit(py::module_& m) {
         fit::GammaFitSettings settings;
         settings.gamma_min = gamma_min;
         settings.gamma_max = gamma_max;
+        settings.errors = fit::residual_correlation_from_name(error_model);
         std::optional<fit::GammaFit> r;
         {
           py::gil_scoped_release release;
@@ -138,7 +139,7 @@ void bind_fit(py::module_& m) {
         return to_python(reports::to_json(*r, data));
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("gdot_err"),
-      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"));
+      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("errors"));
 
   m.def(
       "_fit_gamma_statistics",

@@ -449,18 +449,20 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
 def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = None, gdot: Any = None,
               gdot_err: Any = None, t_step: float = 0.0, phi: float = 0.7975, bc: str = "walls",
               length: float = 10.0, points: int = 65, plate_mass: float = 1.0, gamma_min: float = 1e-5,
-              gamma_max: float = 1.0, **model_kwargs: Any) -> dict:
+              gamma_max: float = 1.0, errors: str = "ar1", **model_kwargs: Any) -> dict:
     """Fits Gamma to the mean strain rate after a stress step from ``sigma_before`` to ``sigma``
     at ``t_step``, as ``rheochaos fit gamma --json``: gamma, gamma_err, gamma_at_bound,
     gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, points, errors_given, converged,
-    why, integrations, t, gdot, gdot_model, residuals, warnings.
+    why, integrations, t, gdot, gdot_model, residuals, warnings, gamma_err_from,
+    gamma_err_independent, residual_lag1, residual_correlation_samples, error_variance_ratio.
 
     ``data``: a time_series.csv (model or DEM run; a ``mean_gdot_err`` column weights the
     points), or give arrays ``t``, ``gdot`` (optionally ``gdot_err``); rows up to ``t_step`` are
     dropped. The model integrated: ``phi``, ``bc`` (walls | top | plate), ``length``,
     ``points``, ``plate_mass`` and the model keyword arguments (except gamma); the starting
     scan of Gamma spans [``gamma_min``, ``gamma_max``], and Gamma is not fitted below
-    ``gamma_min`` (``gamma_at_bound`` says when it ends there).
+    ``gamma_min`` (``gamma_at_bound`` says when it ends there). ``errors``: ``ar1``
+    (default; residuals correlated in time, as a single run's) or ``independent``, as ``--errors``.
     Raises ValueError for bad input, FitError (with ``.result``) when the fit does not converge.
     """
     import numpy as np
@@ -471,7 +473,7 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
     spec = _run_spec(phi=phi, sigma=sigma, bc=bc, length=length, points=points, plate_mass=plate_mass)
     file = None if data is None else os.fspath(data)
     arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot, gdot_err)]
-    result = _core._fit_gamma(model_spec, spec, file, *arrays, sigma_before, t_step, gamma_min, gamma_max)
+    result = _core._fit_gamma(model_spec, spec, file, *arrays, sigma_before, t_step, gamma_min, gamma_max, errors)
     if not result["converged"]:
         raise FitError("the Gamma fit did not converge: " + result["why"], result)
     return result

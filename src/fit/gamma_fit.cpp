@@ -38,6 +38,12 @@ struct Model {
 
 }  // namespace
 
+ResidualCorrelation residual_correlation_from_name(const std::string& name) {
+  if (name == "ar1") return ResidualCorrelation::ar1;
+  if (name == "independent") return ResidualCorrelation::independent;
+  throw std::invalid_argument("errors = '" + name + "' is not one of ar1, independent");
+}
+
 void StepResponseData::validate() const {
   const std::string name = source.empty() ? std::string("step response") : source;
   if (t.size() != gdot.size()) throw std::invalid_argument(name + ": " + std::to_string(t.size()) + " times but " + std::to_string(gdot.size()) + " rates");
@@ -117,8 +123,28 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   fit.chi2_dof = fit.dof > 0 ? fit.chi2 / static_cast<double>(fit.dof) : nan;
   fit.converged = solution.converged;
   fit.why = solution.why;
-  const double scale = fit.errors_given ? 1.0 : fit.chi2_dof;
-  const double x_hat = solution.x[0], x_err = std::sqrt(solution.covariance[0] * scale);
+  const double chi2_scale = fit.errors_given ? 1.0 : fit.chi2_dof;
+  const double x_hat = solution.x[0];
+  const double x_err_independent = std::sqrt(solution.covariance[0] * chi2_scale);
+  fit.errors_from = settings.errors;
+  double scale = chi2_scale;  // the variance factor over (JᵀJ)⁻¹, and the profile's Δχ²
+  const bool jacobian_nonzero = std::any_of(solution.jacobian.begin(), solution.jacobian.end(), [](double j) { return j != 0.0; });
+  // AR(1) lags are sample indices: only for uniformly sampled data (to 10⁻⁶ of the spacing;
+  // a DEM clock drifts by ~10⁻¹¹).
+  const double spacing = n > 1 ? (data.t.back() - data.t.front()) / static_cast<double>(n - 1) : 0.0;
+  bool uniform = n >= 3;
+  for (std::size_t i = 1; i < n && uniform; ++i) uniform = std::fabs(data.t[i] - data.t[i - 1] - spacing) <= 1e-6 * spacing;
+  if (solution.undetermined.empty() && fit.dof > 0 && jacobian_nonzero && uniform) {
+    fit.correlation = ar1_serial_correlation(solution.jacobian, std::span<const double>(solution.residuals.data(), n));
+    if (settings.errors == ResidualCorrelation::ar1) scale = chi2_scale * fit.correlation.variance_ratio;
+  } else if (settings.errors == ResidualCorrelation::ar1 && !uniform && n >= 3) {
+    fit.errors_from = ResidualCorrelation::independent;
+    fit.correlation.lag1 = fit.correlation.correlation_samples = fit.correlation.variance_ratio = nan;
+    fit.warnings.push_back("the data are not uniformly sampled: gamma_err is for independent residuals, which a "
+                           "single run's correlated noise makes too small (use repeated runs, or uniform samples)");
+  }
+  const double x_err = std::sqrt(solution.covariance[0] * scale);
+  fit.gamma_err_independent = std::exp(x_hat) * x_err_independent;
   // At the bound: held there by the active set, or stopped by GSL a hair above it.
   const bool at_bound = (!solution.at_bound.empty() && solution.at_bound[0]) || x_hat - lo < 1e-6;
   if (at_bound && !fit.converged && chi2_at(lo + settings.difference_step) > chi2_at(lo)) {
@@ -129,7 +155,7 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   }
   fit.gamma = Estimate{std::exp(x_hat), std::exp(x_hat) * x_err, at_bound};
   fit.model_gdot = model.at(x_hat);
-  for (std::size_t i = 0; i < n; ++i) fit.residuals.push_back((data.gdot[i] - fit.model_gdot[i]) / (error(i) * std::sqrt(fit.errors_given ? 1.0 : scale)));
+  for (std::size_t i = 0; i < n; ++i) fit.residuals.push_back((data.gdot[i] - fit.model_gdot[i]) / (error(i) * std::sqrt(chi2_scale)));
   if (!solution.undetermined.empty()) fit.warnings.push_back("the data do not determine Gamma (the response does not depend on it here)");
   if (at_bound) {
     fit.warnings.push_back("Gamma ran to the lower end of its range, gamma_min = " + base::format_value(settings.gamma_min) +
@@ -163,6 +189,12 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   if (fit.errors_given && fit.dof > 0 && fit.chi2_dof > 1.0 + 3.0 * std::sqrt(2.0 / static_cast<double>(fit.dof))) {
     fit.warnings.push_back("chi2/dof = " + base::format_value(fit.chi2_dof) +
                            ": the model's step response does not describe the data within their errors");
+  }
+  if (fit.correlation.variance_ratio > 4.0) {  // false for NaN
+    fit.warnings.push_back("the residuals are serially correlated (lag-1 autocorrelation " + base::format_value(fit.correlation.lag1) +
+                           "): independent errors would be " + base::format_value(std::sqrt(fit.correlation.variance_ratio)) +
+                           (settings.errors == ResidualCorrelation::ar1 ? " times too small; gamma_err allows for it (AR(1) noise)"
+                                                                               : " times too small (use --errors ar1)"));
   }
   if (!fit.converged) fit.warnings.push_back("the Gamma fit did not converge: " + fit.why);
   return fit;

@@ -46,6 +46,7 @@ void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {
   t.positional("file", r.file, "Time series (t, mean_gdot) of a model or DEM run");
   t.text("from", r.from, "What the data are: step (the response to a stress step) | statistics (a stress-controlled run)");
   t.number("sigma-before", r.sigma_before, "Stress before the step (stationary flow; --from step)");
+  t.text("errors", r.errors, "Error of Gamma (--from step): ar1 (residuals correlated in time, as a single run's) | independent");
   t.number("sigma", r.sigma, "Stress after the step, or the run's stress (--from statistics)").required = true;
   t.number("t-step", r.t_step, "Time of the step in the file (rows up to it are dropped; statistics: the start)");
   t.number("phi", r.phi, "Packing fraction");
@@ -96,6 +97,7 @@ fit::StressRunExperiment GammaFitRequest::statistics_experiment() const {
 
 fit::GammaFitSettings GammaFitRequest::step_settings() const {
   fit::GammaFitSettings s = settings;
+  s.errors = fit::residual_correlation_from_name(errors);
   if (gamma_min) s.gamma_min = *gamma_min;
   if (gamma_max) s.gamma_max = *gamma_max;
   return s;

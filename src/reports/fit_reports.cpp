@@ -119,6 +119,11 @@ nlohmann::json to_json(const fit::GammaFit& fit, const fit::StepResponseData& da
   j["points"] = fit.points;
   j["errors_given"] = fit.errors_given;
   j["residuals"] = numbers(fit.residuals);
+  j["gamma_err_from"] = fit.errors_from == fit::ResidualCorrelation::ar1 ? "ar1" : "independent";
+  j["gamma_err_independent"] = number_or_null(fit.gamma_err_independent);
+  j["residual_lag1"] = number_or_null(fit.correlation.lag1);
+  j["residual_correlation_samples"] = number_or_null(fit.correlation.correlation_samples);
+  j["error_variance_ratio"] = number_or_null(fit.correlation.variance_ratio);
   return j;
 }
 

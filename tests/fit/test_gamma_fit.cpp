@@ -90,6 +90,35 @@ TEST(GammaFit, ProfileIntervalAndCovarianceErrorAgree) {
   EXPECT_NEAR(fit.chi2_dof, 1.0, 3 * std::sqrt(2.0 / 39));
 }
 
+TEST(GammaFit, NonUniformSamplesGetIndependentErrorsWithAWarning) {
+  // The AR(1) factor counts lags in samples; on a time axis that changes its spacing (a fine
+  // then a coarse binning) it would be wrong, so the fit says so and keeps the covariance.
+  StepResponseData d;
+  d.source = "binned";
+  for (int i = 1; i <= 20; ++i) d.t.push_back(0.005 * i);
+  for (int i = 1; i <= 20; ++i) d.t.push_back(0.1 + 0.01 * i);
+  StepExperiment tight = experiment();
+  tight.run.solver.rtol = 1e-10;
+  tight.run.solver.atol = 1e-13;
+  d.gdot = step_response(tight, 0.02, d.t);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal;
+  for (double& g : d.gdot) g += 0.002 * normal(rng);
+  const auto fit = fit_gamma_step(d, experiment());
+  ASSERT_TRUE(fit.converged) << fit.why;
+  EXPECT_EQ(fit.errors_from, ResidualCorrelation::independent);
+  EXPECT_DOUBLE_EQ(fit.gamma.error, fit.gamma_err_independent);
+  EXPECT_TRUE(std::isnan(fit.correlation.variance_ratio));
+  EXPECT_TRUE(std::any_of(fit.warnings.begin(), fit.warnings.end(),
+                          [](const std::string& w) { return w.find("not uniformly sampled") != std::string::npos; }));
+  // The same data on their first, uniform half: the AR(1) errors.
+  d.t.resize(20);
+  d.gdot.resize(20);
+  const auto uniform = fit_gamma_step(d, experiment());
+  EXPECT_EQ(uniform.errors_from, ResidualCorrelation::ar1);
+  EXPECT_TRUE(std::isfinite(uniform.correlation.variance_ratio));
+}
+
 TEST(GammaFit, StopsAtGammaMinWhenTheDataShowNoTransient) {
   // Data of an (almost) instantaneous relaxation, Γ = 1e-5 ≪ gamma_min: unbounded, ln Γ ran
   // to −∞ (integrations stiffening without end, then Γ = 0 refused). Bounded, the fit stops

@@ -227,6 +227,19 @@ TEST(CliFit, GammaFromAStressStepTimeSeries) {
   EXPECT_LT(j.at("gamma_err").get<double>(), 0.003);
   EXPECT_EQ(j.at("t").size(), 30u);
   EXPECT_EQ(j.at("errors_given"), false);
+  // The errors allow for serially correlated residuals (AR(1)) unless told otherwise.
+  EXPECT_EQ(j.at("gamma_err_from"), "ar1");
+  const auto independent = run_json("fit gamma " + (dir / "time_series.csv").string() +
+                                    " --phi 0.78 --sigma-before 0.3 --sigma 0.4 --t-step 1 --length 1 --points 17 --errors independent");
+  EXPECT_EQ(independent.at("gamma_err_from"), "independent");
+  EXPECT_EQ(independent.at("gamma").get<double>(), j.at("gamma").get<double>());
+  EXPECT_DOUBLE_EQ(independent.at("gamma_err").get<double>(), j.at("gamma_err_independent").get<double>());
+  EXPECT_DOUBLE_EQ(j.at("gamma_err").get<double>(),
+                   j.at("gamma_err_independent").get<double>() * std::sqrt(j.at("error_variance_ratio").get<double>()));
+  const auto unknown_errors = rheochaos_run("fit gamma " + (dir / "time_series.csv").string() +
+                                            " --phi 0.78 --sigma-before 0.3 --sigma 0.4 --t-step 1 --errors bootstrap");
+  EXPECT_EQ(unknown_errors.exit_code, 2) << unknown_errors.err;
+  EXPECT_NE(unknown_errors.err.find("'bootstrap'"), std::string::npos) << unknown_errors.err;
   // The same rows with a mean_gdot_err column (a mean over repeated runs): weighted by it.
   {
     rheochaos::io::TimeSeriesWriter series(dir / "mean.csv", {}, {"mean_gdot_err"});

@@ -4,9 +4,12 @@
 // is deterministic and run at tight tolerances, so χ² is a smooth function of Γ and the
 // Jacobian is a central difference in ln Γ; the fit is in x = ln Γ (Γ > 0 by construction; a
 // scale parameter), started from the best point of a logarithmic scan over [gamma_min,
-// gamma_max]. Errors: the covariance at the solution (delta method, scaled by χ²/dof without
-// data errors) and the profile-likelihood interval where χ² rises by 1 (by χ²/dof without
-// errors) — with one parameter the profile is χ² itself.
+// gamma_max]. Errors (delta method for Γ from ln Γ): by default for AR(1) noise
+// (serial_correlation.hpp), because the residuals of a run's time series are correlated over
+// many samples and the covariance (JᵀJ)⁻¹ would understate the error by the square root of
+// their correlation time; `independent` is that covariance, scaled by χ²/dof without data
+// errors. The profile-likelihood interval is where χ² rises by the same variance factor (1 for
+// independent residuals with right errors) — with one parameter the profile is χ² itself.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -14,6 +17,7 @@
 
 #include "rheochaos/fit/flow_curve_fit.hpp"
 #include "rheochaos/fit/least_squares.hpp"
+#include "rheochaos/fit/serial_correlation.hpp"
 #include "rheochaos/fit/step_response.hpp"
 
 namespace rheochaos::fit {
@@ -27,17 +31,31 @@ struct StepResponseData {
   void validate() const;
 };
 
+enum class ResidualCorrelation {
+  ar1,          // serially correlated residuals (a single run's time series), as AR(1) noise
+  independent,  // independent residuals: (JᵀJ)⁻¹, × χ²/dof without data errors
+};
+
+// "ar1" | "independent"; throws std::invalid_argument naming any other value.
+[[nodiscard]] ResidualCorrelation residual_correlation_from_name(const std::string& name);
+
 struct GammaFitSettings {
   double gamma_min = 1e-5, gamma_max = 1.0;  // range of the starting scan
   int scan_points = 11;
   double rtol = 1e-9, atol = 1e-12;          // of the model integrations (override run.solver's)
   double difference_step = 1e-4;             // in ln Γ, for the Jacobian
   bool profile = true;                       // compute the profile-likelihood interval
+  ResidualCorrelation errors = ResidualCorrelation::ar1;
   LeastSquaresSettings solver;
 };
 
 struct GammaFit {
-  Estimate gamma;  // Γ and its standard error (Γ · error of ln Γ)
+  Estimate gamma;  // Γ and its standard error (Γ · error of ln Γ), as `settings.errors` says
+  // What gamma.error is: settings.errors, but independent (with a warning) for ar1 on data
+  // that are not uniformly sampled, whose lags are not sample indices.
+  ResidualCorrelation errors_from = ResidualCorrelation::ar1;
+  double gamma_err_independent = std::numeric_limits<double>::quiet_NaN();  // the (JᵀJ)⁻¹ error, for comparison
+  SerialCorrelation correlation;  // of the residuals at the solution (lag 1, correlation time, variance ratio)
   double profile_lo = std::numeric_limits<double>::quiet_NaN();  // χ² = χ²_min + Δ below and
   double profile_hi = std::numeric_limits<double>::quiet_NaN();  // above Γ (NaN: not computed/found)
   double chi2 = 0.0, chi2_dof = 0.0;

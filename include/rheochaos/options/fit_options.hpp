@@ -37,6 +37,7 @@ struct GammaFitRequest {
   double transient = 100.0;   // statistics: model time dropped before the samples
   int points = 65, seed = 1;  // seed: the statistics runs' perturbation
   std::string bc = "walls";
+  std::string errors = "ar1";  // step fit: ar1 | independent
   std::optional<double> gamma_min, gamma_max;  // each fit's defaults otherwise
   fit::GammaFitSettings settings;
   fit::GammaStatisticsSettings statistics;

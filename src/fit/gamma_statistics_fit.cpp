@@ -215,10 +215,12 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
       (side < 0 ? lo_x : hi_x) = root;
     }
     // Rugged on a fine scale too: between the best scan point's neighbours an evaluation that is
-    // a local extremum by more than Δ against both of its neighbouring evaluations (a chaotic
+    // a local extremum by more than Δ/2 against both of its neighbouring evaluations (a chaotic
     // run's trajectory, and so its statistics, change with any change of Γ: Brent converges
     // onto a spike, and the first crossing is no error). A smooth χ² has one extremum there,
-    // its minimum, whose neighbours Brent leaves within its tolerance, well inside Δ.
+    // its minimum, whose neighbours Brent leaves within its tolerance, well inside Δ/2. (With
+    // "by more than Δ" a spike whose nearest evaluations were the interval's roots, at exactly
+    // χ²_min + Δ, passed: 2 of 200 chaotic round trips reported Γ to 4·10⁻⁴ relative.)
     const bool interior = best > 0 && best + 1 < scan.size();
     if (interior) {
       std::vector<double> cs;
@@ -228,7 +230,7 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
       for (std::size_t k = 1; k + 1 < cs.size(); ++k) {
         const double up = std::min(cs[k] - cs[k - 1], cs[k] - cs[k + 1]);
         const double down = std::min(cs[k - 1] - cs[k], cs[k + 1] - cs[k]);
-        if (up > fit.delta_chi2 || down > fit.delta_chi2) fit.rugged = true;
+        if (up > 0.5 * fit.delta_chi2 || down > 0.5 * fit.delta_chi2) fit.rugged = true;
       }
     }
     bool smoothed = false;
@@ -275,7 +277,19 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
                                ", interval at chi2 + " + base::format_value(fit.delta_chi2));
       }
     }
-    if (fit.rugged && !smoothed) {
+    if (fit.rugged && !smoothed && interior) {
+      // No parabola with its vertex inside the best scan interval (χ²'s trend there is flat or
+      // concave under its noise): the evaluations' interval may be a spike's, orders of
+      // magnitude too narrow (9 of 200 chaotic round trips: errors 10⁻⁹–10⁻⁶ relative, pulls
+      // up to 3·10⁵). Γ is known only to the scan's spacing: its neighbours bound it.
+      lo_x = std::min(lo_x, scan[best - 1]);
+      hi_x = std::max(hi_x, scan[best + 1]);
+      if (!std::isfinite(lo_x)) lo_x = scan[best - 1];
+      if (!std::isfinite(hi_x)) hi_x = scan[best + 1];
+      fit.warnings.push_back("chi2 is rugged and no parabola fits the best scan interval: Gamma is known only to the scan's "
+                             "spacing, and the interval spans the best scan point's neighbours [" + gamma_text(scan[best - 1]) +
+                             ", " + gamma_text(scan[best + 1]) + "] (or farther evaluations below chi2_min + " + delta_text + ")");
+    } else if (fit.rugged && !smoothed) {
       fit.warnings.push_back("chi2 is rugged: it falls below chi2_min + " + delta_text +
                              " again away from the minimum, or jumps between close evaluations; the interval spans the outermost "
                              "evaluation below it (no parabola fits the best scan interval)");

@@ -1,4 +1,4 @@
-// rheochaos fit flowcurve FILE…: a(φ) per file with b, c shared, the a(φ) power law for three or
+// rheochaos fit flowcurve FILE…: a(φ) per file (or per packing of LAMMPS logs) with b, c shared, the a(φ) power law for three or
 // more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
 // rheochaos fit gamma FILE: Γ from a time series of the response to a stress step, or from the
 // statistics of a stress-controlled run (--from statistics).
@@ -42,25 +42,25 @@ int run_gamma(const FitGammaOptions& o) {
   const auto& r = o.request;
   if (r.from_statistics()) {
     const auto experiment = r.statistics_experiment();
-    const auto data = recording::read_rate_series(r.file, r.t_step);
+    const auto data = recording::read_rate_series(r.file, r.t_step, r.data_format());
     const auto result = fit::fit_gamma_statistics(data, experiment, r.statistics_settings());
     return report_gamma(o, result, reports::to_json(result, data));
   }
   const auto experiment = r.experiment();
-  const auto data = recording::read_step_response(r.file, r.t_step);
+  const auto data = recording::read_step_response(r.file, r.t_step, r.data_format());
   const auto result = fit::fit_gamma_step(data, experiment, r.step_settings());
   return report_gamma(o, result, reports::to_json(result, data));
 }
 
 int run(const FitFlowCurveOptions& o) {
   const auto& r = o.request;
-  std::vector<fit::FlowCurveData> data;
+  std::vector<recording::FlowCurveInput> inputs;
   for (std::size_t k = 0; k < r.files.size(); ++k) {
-    const auto how = r.reading(k);
-    std::size_t dropped = 0;
-    data.push_back(recording::read_flow_curve_data(r.files[k], how, &dropped));
+    inputs.push_back(recording::read_flow_curve_input(r.files[k], r.reading(k)));
+    const auto dropped = inputs.back().dropped;
     if (dropped > 0) std::cerr << "rheochaos: warning: " << r.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
   }
+  const auto data = recording::assemble_flow_curves(std::move(inputs));
   const fit::FlowCurveStudy s = fit::study_flow_curves(data, r.study());
   const auto j = reports::to_json(s.flow, s.law_or_null(), s.units);
   if (!o.common.output_dir.empty()) {
@@ -87,14 +87,14 @@ void register_fit(CLI::App& app, Registry& registry) {
   auto* fit = app.add_subcommand("fit", "Fit the model to data: flow-curve coefficients a(phi), b, c");
   fit->require_subcommand(1);
   auto o = std::make_shared<FitFlowCurveOptions>();
-  auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs");
+  auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs or LAMMPS logs");
   options::add_common_options(o->table, o->common);
   options::add_flow_curve_fit_options(o->table, o->request);
   add_options(*sub, o->table);
   registry.push_back({sub, &o->table, [o] { return run(*o); }});
 
   auto g = std::make_shared<FitGammaOptions>();
-  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv)");
+  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv, LAMMPS log)");
   options::add_common_options(g->table, g->common);
   options::add_gamma_fit_options(g->table, g->request);
   add_options(*gamma, g->table);

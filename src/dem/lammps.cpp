@@ -113,6 +113,13 @@ LammpsExport export_lammps_walls(const Particles& p, const Box& box, const Lammp
   base::require_positive("skin", s.skin);
   base::require_positive("t_end", s.t_end);
   base::require_finite("sigma", s.sigma);
+  if (s.sigma_final) {
+    base::require_finite("sigma_final", *s.sigma_final);
+    if (!(s.t_change > 0.0 && s.t_change < s.t_end)) {
+      throw std::invalid_argument("t_change = " + base::format_value(s.t_change) + " must be in (0, t_end = " +
+                                  base::format_value(s.t_end) + ") for a stress step");
+    }
+  }
   if (s.thermo_every == 0) throw std::invalid_argument("thermo interval must be >= 1");
   std::size_t n_wall = 0;
   double ymin = 1e300, ymax = -1e300, bottom = -1e300, top = 1e300;
@@ -170,13 +177,18 @@ LammpsExport export_lammps_walls(const Particles& p, const Box& box, const Lammp
      << "fix integrate mobile nve/sphere disc\n"
      << "fix integrate_wall wall nve\n"
      << "fix freeze frozen freeze\n"
+     << "# the imposed stress sigma(t)" << (s.sigma_final ? ": a step at t_change" : "") << "\n"
+     << "variable sigma_imposed equal " << num(s.sigma);
+  if (s.sigma_final) in << "+" << num(*s.sigma_final - s.sigma) << "*(time>=" << num(s.t_change) << ")";
+  in << "\n"
      << "# every wall disk gets the mean x force plus sigma*lx/N_wall (rigid in x); no y motion\n"
-     << "fix push wall aveforce " << num(s.sigma * box.lx / static_cast<double>(n_wall)) << " 0.0 NULL\n"
+     << "variable push equal v_sigma_imposed*" << num(box.lx / static_cast<double>(n_wall)) << "\n"
+     << "fix push wall aveforce v_push 0.0 NULL\n"
      << "fix no_y wall setforce NULL 0.0 NULL\n"
      << "fix flat all enforce2d\n"
      << "variable vwall equal vcm(wall,x)\n"
      << "variable gdot equal v_vwall/" << num(gap) << "\n"
-     << "thermo_style custom step time v_gdot v_vwall\n"
+     << "thermo_style custom step time v_gdot v_vwall v_sigma_imposed\n"
      << "thermo_modify norm no flush yes\n"
      << "thermo " << s.thermo_every << "\n"
      << "run " << out.steps << "\n";
@@ -273,6 +285,7 @@ std::vector<Sample> thermo_samples(const ThermoTable& t) {
   const auto pyy = column_or_nan(t, "c_ptot[2]");
   const auto wall_gdot = column_or_nan(t, "v_gdot");
   const auto wall_v = column_or_nan(t, "v_vwall");
+  const auto imposed = column_or_nan(t, "v_sigma_imposed");
   const bool walls = has_column(t, "v_gdot");
   std::vector<Sample> out(time.size());
   for (std::size_t k = 0; k < time.size(); ++k) {
@@ -286,6 +299,7 @@ std::vector<Sample> thermo_samples(const ThermoTable& t) {
     s.coordination = nan;
     s.sliding_fraction = nan;
     s.wall_velocity = wall_v[k];
+    s.sigma_imposed = imposed[k];
     s.wall_displacement = nan;
     if (walls) {
       s.gamma_dot = wall_gdot[k];
@@ -300,9 +314,29 @@ std::vector<Sample> thermo_samples(const ThermoTable& t) {
 
 std::string thermo_sample_sources(const ThermoTable& t) {
   return has_column(t, "v_gdot")
-             ? "time = Time, steps = Step, gamma_dot = v_gdot, wall_velocity = v_vwall (stress-control deck)"
+             ? "time = Time, steps = Step, gamma_dot = v_gdot, wall_velocity = v_vwall, sigma_imposed = v_sigma_imposed "
+               "(stress-control deck)"
              : "time = Time, steps = Step, strain = v_strain, gamma_dot = d(v_strain)/dt, sigma_xy = v_sigma_xy, "
                "sigma_xy_contact = v_sigma_contact, pressure = (c_ptot[1] + c_ptot[2])/2";
+}
+
+ThermoControl thermo_control(const ThermoTable& t) {
+  if (has_column(t, "v_gdot")) return ThermoControl::stress;
+  if (has_column(t, "v_strain")) return ThermoControl::rate;
+  return ThermoControl::unknown;
+}
+
+double thermo_rate(const ThermoTable& t) {
+  for (const char* name : {"Time", "v_strain"}) {
+    if (!has_column(t, name)) throw std::invalid_argument(std::string("LAMMPS thermo output has no column '") + name + "'");
+  }
+  const auto time = t.column("Time");
+  const auto strain = t.column("v_strain");
+  if (time.size() < 2 || !(time.back() > time.front())) {
+    throw std::invalid_argument("LAMMPS thermo output has " + std::to_string(time.size()) +
+                                " rows: too few to give the shear rate");
+  }
+  return (strain.back() - strain.front()) / (time.back() - time.front());
 }
 
 ThermoStress thermo_stress(const ThermoTable& t, double transient, int blocks) {

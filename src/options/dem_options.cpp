@@ -129,6 +129,8 @@ void add_export_lammps_options(OptionTable& t, DemRequest& r) {
   t.integer("thermo-every", l.thermo_every, "Steps between thermo rows");
   t.number("sigma", l.sigma, "Instead: the stress-control deck (walls) at this shear stress");
   t.number("t-end", l.t_end, "Stress control: simulated time");
+  t.number("sigma-final", l.sigma_final, "Stress control: a stress step to this at --t-change");
+  t.number("t-change", l.t_change, "Stress control: time of the step");
   t.number("layer", l.layer, "Stress control: boundary-layer thickness in largest diameters");
 }
 

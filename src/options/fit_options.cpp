@@ -11,7 +11,9 @@ void require_file(const std::string& path) {
 
 void add_flow_curve_fit_options(OptionTable& t, FlowCurveFitRequest& r) {
   t.group("Options");
-  t.positionals("files", r.files, "Flow-curve files (DEM flowcurve.csv or CSV with sigma, gdot[, sigma_err, gdot_err])");
+  t.positionals("files", r.files,
+                "Flow-curve files (DEM flowcurve.csv, CSV with sigma, gdot[, sigma_err, gdot_err]) or LAMMPS logs of "
+                "rate-controlled runs (one point each; the logs of one phi form one flow curve)");
   t.numbers("phi", r.phi, "Packing fraction of each file, in order (default: the files' '# phi:' line)");
   t.flag("ignore-errors", r.ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
   t.flag("drop-unestimated", r.drop_unestimated, "Drop points whose error is nan (too few samples)");
@@ -20,6 +22,9 @@ void add_flow_curve_fit_options(OptionTable& t, FlowCurveFitRequest& r) {
   t.number("jammed-below", r.jammed_below, "Points with rate <= this are jammed: constraints g(sigma) <= 0");
   t.number("constraint-tolerance", r.constraint_tolerance,
            "Tolerance of the jammed-point constraints (default: 1e-3 x the median flowing rate)");
+  t.text("format", r.format, "How the files are read: auto (a LAMMPS log by its banner) | csv | lammps");
+  t.number("transient", r.lammps.transient, "LAMMPS logs: strain discarded before averaging the stress");
+  t.integer("blocks", r.lammps.blocks, "LAMMPS logs: blocks for the stress's error bar");
 }
 
 recording::FlowCurveReading FlowCurveFitRequest::reading(std::size_t k) const {
@@ -29,7 +34,8 @@ recording::FlowCurveReading FlowCurveFitRequest::reading(std::size_t k) const {
                                 std::to_string(files.size()) + " files (give it once per file, in order)");
   }
   require_file(files.at(k));
-  return {phi.empty() ? std::nullopt : std::optional(phi[k]), ignore_errors, drop_unestimated, jammed_below};
+  return {phi.empty() ? std::nullopt : std::optional(phi[k]), ignore_errors, drop_unestimated, jammed_below,
+          recording::parse_data_format(format), lammps};
 }
 
 fit::FlowCurveStudySettings FlowCurveFitRequest::study() const {
@@ -43,7 +49,8 @@ fit::FlowCurveStudySettings FlowCurveFitRequest::study() const {
 void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {
   add_model_options(t, r.model, /*with_gamma=*/false);
   t.group("Options");
-  t.positional("file", r.file, "Time series (t, mean_gdot) of a model or DEM run");
+  t.positional("file", r.file, "Time series (t, mean_gdot) of a model or DEM run, or a LAMMPS log (stress-control deck)");
+  t.text("format", r.format, "How the file is read: auto (a LAMMPS log by its banner) | csv | lammps");
   t.text("from", r.from, "What the data are: step (the response to a stress step) | statistics (a stress-controlled run)");
   t.number("sigma-before", r.sigma_before, "Stress before the step (stationary flow; --from step)");
   t.number("sigma", r.sigma, "Stress after the step, or the run's stress (--from statistics)").required = true;
@@ -64,6 +71,8 @@ bool GammaFitRequest::from_statistics() const {
   if (from != "step" && from != "statistics") throw std::invalid_argument("--from '" + from + "' is not one of step, statistics");
   return from == "statistics";
 }
+
+recording::DataFormat GammaFitRequest::data_format() const { return recording::parse_data_format(format); }
 
 fit::StepExperiment GammaFitRequest::experiment() const {
   require_file(file);

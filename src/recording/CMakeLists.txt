@@ -3,4 +3,4 @@
 rheochaos_add_module(recording DEPENDS dem pde io stability analysis fit
   SOURCES dem_time_series.cpp dem_checkpoint_file.cpp flow_curve_file.cpp dem_recorder.cpp dem_summary.cpp
           dem_files.cpp dem_recorded_run.cpp stability_files.cpp pde_recorder.cpp pde_recorded_run.cpp
-          spectrum_files.cpp fit_files.cpp)
+          spectrum_files.cpp fit_files.cpp lammps_fit_input.cpp)

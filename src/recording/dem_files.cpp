@@ -62,6 +62,7 @@ LammpsExportFiles export_lammps_files(const std::filesystem::path& dir, const de
   numerics.validate();
   const auto settings = dem::simulation_settings(system, numerics);
   dem::Packing pk = system.periodic_packing();
+  if (request.sigma_final && !request.sigma) throw std::invalid_argument("--sigma-final needs --sigma (the stress-control deck)");
   if (request.sigma) pk = dem::make_wall_geometry(pk, dem::WallSetup{request.layer});
   dem::check_time_step(settings.dt, dem::shortest_contact_time(pk.particles, settings.contact));
   std::string title = "rheochaos dem export: N=" + std::to_string(pk.particles.size());
@@ -74,6 +75,12 @@ LammpsExportFiles export_lammps_files(const std::filesystem::path& dir, const de
     dem::LammpsWallSettings ws{settings.contact, settings.dt,          settings.skin, *request.sigma,
                                request.t_end,    request.thermo_every, "data.dem",    title};
     ws.title += " sigma=" + base::format_value(*request.sigma);
+    if (request.sigma_final) {
+      ws.sigma_final = request.sigma_final;
+      ws.t_change = request.t_change;
+      ws.title += " sigma_final=" + base::format_value(*request.sigma_final) + " t_change=" +
+                  base::format_value(request.t_change);
+    }
     deck = dem::export_lammps_walls(pk.particles, pk.box, ws);
     files.gap = dem::wall_gap(pk.particles);
   } else {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -40,6 +41,69 @@ fit::FlowCurveData read_flow_curve_data(const std::filesystem::path& path, const
   return d;
 }
 
+FlowCurveInput read_flow_curve_input(const std::filesystem::path& path, const FlowCurveReading& how) {
+  if (!reads_as_lammps(path, how.format)) {
+    FlowCurveInput in;
+    in.data = read_flow_curve_data(path, how, &in.dropped);
+    return in;
+  }
+  const LammpsFlowPoint point = read_lammps_flow_point(path, how.lammps);
+  FlowCurveInput in;
+  in.lammps_point = true;
+  fit::FlowCurveData& d = in.data;
+  d.source = path.string();
+  d.phi = how.phi ? *how.phi : point.phi;
+  d.sigma = {point.sigma_xy.mean};
+  d.gdot = {point.rate};
+  if (how.jammed_below) (void)d.mark_jammed_below(*how.jammed_below);
+  if (!how.ignore_errors) {
+    d.sigma_err = {point.sigma_xy.error};
+    d.gdot_err = {0.0};
+  }
+  if (how.drop_unestimated) in.dropped = d.drop_unestimated_errors();
+  if (d.size() > 0) d.validate();  // names the log, not a point of the assembled set
+  return in;
+}
+
+std::vector<fit::FlowCurveData> assemble_flow_curves(std::vector<FlowCurveInput> inputs) {
+  std::vector<fit::FlowCurveData> sets;
+  std::vector<std::optional<double>> lammps_phi;  // per set: the φ of a set of LAMMPS points
+  for (auto& in : inputs) {
+    if (!in.lammps_point) {
+      sets.push_back(std::move(in.data));
+      lammps_phi.emplace_back();
+      continue;
+    }
+    const fit::FlowCurveData& p = in.data;
+    if (std::isnan(p.phi)) {
+      throw std::invalid_argument(p.source + ": phi is not known (the log's deck title has no 'phi='): give --phi once per "
+                                  "file, in order; the LAMMPS logs of one phi form one flow curve");
+    }
+    std::size_t k = 0;
+    while (k < sets.size() && lammps_phi[k] != p.phi) ++k;
+    if (k == sets.size()) {
+      sets.emplace_back().phi = p.phi;
+      lammps_phi.emplace_back(p.phi);
+    }
+    fit::FlowCurveData& set = sets[k];
+    set.source += (set.source.empty() ? "" : ", ") + p.source;
+    const std::size_t before = set.size();
+    set.sigma.insert(set.sigma.end(), p.sigma.begin(), p.sigma.end());
+    set.gdot.insert(set.gdot.end(), p.gdot.begin(), p.gdot.end());
+    set.sigma_err.insert(set.sigma_err.end(), p.sigma_err.begin(), p.sigma_err.end());
+    set.gdot_err.insert(set.gdot_err.end(), p.gdot_err.begin(), p.gdot_err.end());
+    if (!p.jammed.empty() || !set.jammed.empty()) {
+      set.jammed.resize(before, false);
+      if (p.jammed.empty()) {
+        set.jammed.resize(set.size(), false);
+      } else {
+        set.jammed.insert(set.jammed.end(), p.jammed.begin(), p.jammed.end());
+      }
+    }
+  }
+  return sets;
+}
+
 namespace {
 // Whether the header row (the first line that is not a '#' comment) names `column`.
 bool header_has(const std::filesystem::path& path, const std::string& column) {
@@ -58,7 +122,8 @@ bool header_has(const std::filesystem::path& path, const std::string& column) {
 }
 }  // namespace
 
-fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step) {
+fit::StepResponseData read_step_response(const std::filesystem::path& path, double t_step, DataFormat format) {
+  if (reads_as_lammps(path, format)) return lammps_step_response(path, t_step);
   std::vector<io::TimeSeriesRow> rows;
   try {
     rows = io::read_time_series(path);
@@ -86,7 +151,8 @@ fit::StepResponseData read_step_response(const std::filesystem::path& path, doub
   return data;
 }
 
-fit::RateSeriesData read_rate_series(const std::filesystem::path& path, double t_start) {
+fit::RateSeriesData read_rate_series(const std::filesystem::path& path, double t_start, DataFormat format) {
+  if (reads_as_lammps(path, format)) return lammps_rate_series(path, t_start);
   // t and mean_gdot only, so the DEM's two-column series are read too.
   const io::SeriesColumn column = io::read_series_column(path, "mean_gdot");
   fit::RateSeriesData data;

@@ -16,6 +16,7 @@
 // shrinks by the cosine of the rotation) where we keep the 2D scalar; LAMMPS uses
 // pxy = Σ r_x F_y where we report the symmetric part (equal on average in steady shear).
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,9 @@ struct LammpsExport {
 // top wall: fix aveforce σ·lx/N_wall 0 NULL (every wall disk gets the mean x force plus its share
 // of σ·lx; equal masses → rigid motion), fix setforce NULL 0 NULL (no motion in y), fix nve (no
 // rotation).
-// Pairs within the boundary layers are excluded. Thermo: v_gdot = vcm(wall,x)/H, v_vwall.
+// Pairs within the boundary layers are excluded. Thermo: v_gdot = vcm(wall,x)/H, v_vwall and
+// v_sigma_imposed (σ(t): constant, or a step to sigma_final at t_change, through an equal-style
+// variable of `time` in fix aveforce, so the log is one run).
 // Difference: LAMMPS uses m_eff = m_i m_j/(m_i + m_j) for wall–free contacts, we use m_free.
 struct LammpsWallSettings {
   ContactParameters contact;
@@ -60,6 +63,9 @@ struct LammpsWallSettings {
   std::uint64_t thermo_every = 20;
   std::string data_file = "data.dem";
   std::string title = "rheochaos dem export (stress control)";
+  // A stress step (the Γ fit's experiment): sigma until t_change, sigma_final after it.
+  std::optional<double> sigma_final{};
+  double t_change = 0.0;
 };
 [[nodiscard]] LammpsExport export_lammps_walls(const Particles& p, const Box& box, const LammpsWallSettings& s);
 
@@ -77,11 +83,20 @@ struct ThermoTable {
 // The thermo table as samples of a DEM time series (one per row; NaN where the log lacks the
 // quantity): time = Time, step = Step, strain = v_strain, sigma_xy = v_sigma_xy, sigma_xy_contact
 // = v_sigma_contact, pressure = (c_ptot[1] + c_ptot[2])/2; gamma_dot = v_gdot and wall_velocity =
-// v_vwall for the stress-control deck, else gamma_dot = d(v_strain)/dt (central differences,
+// v_vwall and sigma_imposed = v_sigma_imposed for the stress-control deck, else gamma_dot = d(v_strain)/dt (central differences,
 // one-sided at the ends). Throws std::invalid_argument if there is no Time column.
 [[nodiscard]] std::vector<Sample> thermo_samples(const ThermoTable& table);
 // One line saying where each sample field comes from, for the file metadata.
 [[nodiscard]] std::string thermo_sample_sources(const ThermoTable& table);
+
+// Which deck wrote the log: stress control (the walls deck: a v_gdot column), rate control
+// (the Lees–Edwards deck: v_strain), or neither.
+enum class ThermoControl { rate, stress, unknown };
+[[nodiscard]] ThermoControl thermo_control(const ThermoTable& table);
+// The imposed shear rate of a rate-controlled log: v_strain's change over Time's, first to last
+// row (the deck's v_strain is time·rate). Throws std::invalid_argument without Time or
+// v_strain or with fewer than two rows.
+[[nodiscard]] double thermo_rate(const ThermoTable& table);
 
 // Block averages of the shear stress (contact part and total) over the rows after `transient`
 // (of v_strain, or of Time without it); has_stress is false for logs without v_sigma_contact.

@@ -21,8 +21,10 @@ struct FlowCurveFitRequest {
   std::optional<double> density;
   std::optional<double> jammed_below;          // rate ≤ this: a jammed point (constraint g ≤ 0)
   std::optional<double> constraint_tolerance;  // τ of the jammed-point constraints
+  std::string format = "auto";                 // auto | csv | lammps (recording::parse_data_format)
+  recording::LammpsAveraging lammps;           // LAMMPS logs: transient strain, blocks
   // How file k is read; throws std::invalid_argument for a missing file, a --phi count that
-  // does not match the files or a density that is not > 0.
+  // does not match the files, a density that is not > 0 or an unknown --format.
   [[nodiscard]] recording::FlowCurveReading reading(std::size_t k) const;
   // The fit, law and units settings of fit::study_flow_curves.
   [[nodiscard]] fit::FlowCurveStudySettings study() const;
@@ -33,6 +35,7 @@ struct GammaFitRequest {
   ModelRequest model;  // Γ is the unknown
   std::string file;
   std::string from = "step";  // step | statistics
+  std::string format = "auto";  // auto | csv | lammps: how `file` is read
   double phi = 0.7975, sigma_before = 0.0, sigma = 0.0, t_step = 0.0, length = 10.0, plate_mass = 1.0;
   double transient = 100.0;   // statistics: model time dropped before the samples
   int points = 65, seed = 1;  // seed: the statistics runs' perturbation
@@ -43,6 +46,7 @@ struct GammaFitRequest {
   // Throws std::invalid_argument for a missing file, an unknown --from, --sigma-before missing
   // with --from step.
   [[nodiscard]] bool from_statistics() const;
+  [[nodiscard]] recording::DataFormat data_format() const;
   [[nodiscard]] fit::StepExperiment experiment() const;
   [[nodiscard]] fit::StressRunExperiment statistics_experiment() const;
   [[nodiscard]] fit::GammaFitSettings step_settings() const;

@@ -28,7 +28,8 @@ struct LammpsExportRequest {
   double rate = 1e-2, strain = 1.0;
   std::uint64_t thermo_every = 20;
   std::optional<double> sigma;
-  double t_end = 100.0, layer = 1.5;
+  std::optional<double> sigma_final;  // stress control: a step from sigma to this at t_change
+  double t_end = 100.0, layer = 1.5, t_change = 0.0;
 };
 struct LammpsExportFiles {
   std::filesystem::path data, input;

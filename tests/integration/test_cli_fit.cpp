@@ -304,3 +304,90 @@ TEST(CliFit, GammaFromTheStatisticsOfAStressControlledRun) {
   EXPECT_NE(step.err.find("--sigma-before"), std::string::npos) << step.err;
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+const std::filesystem::path lammps_logs = std::filesystem::path(RHEOCHAOS_SOURCE_DIR) / "tests" / "data" / "lammps";
+
+// The fields both fits must agree on, bit for bit (same numbers in, same fit).
+void expect_same_fit(const json& a, const json& b, const std::vector<std::string>& keys) {
+  for (const auto& k : keys) EXPECT_EQ(a.at(k), b.at(k)) << k;
+}
+
+}  // namespace
+
+// LAMMPS logs of real lmp runs of exported decks (tests/data/lammps): `fit flowcurve LOG…` fits
+// what `dem lammps-thermo` reports for each log (one point per rate), and `fit gamma LOG`
+// (both fits) what it writes as time_series.csv.
+TEST(CliFit, LammpsLogsFitAsTheThermoReadersOwnFiles) {
+  const auto dir = temp_dir("fitlammps");
+  std::string logs;
+  std::ofstream csv(dir / "flowcurve.csv");
+  csv << "# phi: 0.78\nrate,sigma_xy,sigma_err\n";
+  csv.precision(17);
+  for (const std::string rate : {"0.002", "0.005", "0.01", "0.02", "0.05"}) {
+    const auto log = (lammps_logs / ("rate_" + rate + ".log")).string();
+    logs += " " + log;
+    const auto thermo = run_json("dem lammps-thermo " + log + " --transient 0.3 --blocks 10");
+    csv << rate << ',' << thermo.at("sigma_xy").get<double>() << ',' << thermo.at("sigma_err").get<double>() << '\n';
+  }
+  csv.close();
+  const auto from_logs = run_json("fit flowcurve" + logs);
+  const auto from_csv = run_json("fit flowcurve " + (dir / "flowcurve.csv").string());
+  expect_same_fit(from_logs, from_csv, {"phi", "a", "a_err", "b", "b_err", "c", "c_err", "chi2", "dof", "points", "converged"});
+  EXPECT_EQ(from_logs.at("points"), 5);
+  EXPECT_EQ(from_logs.at("sources").size(), 1u);  // one packing: one flow curve
+  // --phi once per log: two packings, two sets
+  const auto two = run_json("fit flowcurve" + logs + " --phi 0.78 --phi 0.78 --phi 0.78 --phi 0.79 --phi 0.79 --no-law");
+  EXPECT_EQ(two.at("phi"), json({0.78, 0.79}));
+
+  const auto step = (lammps_logs / "stress_step.log").string();
+  const auto thermo = rheochaos_run("dem lammps-thermo " + step + " --output " + (dir / "step").string());
+  ASSERT_EQ(thermo.exit_code, 0) << thermo.err;
+  const auto series = (dir / "step" / "time_series.csv").string();
+  const std::string model = " --a 0.0065 --b 0.438 --c 146";  // DEM units (data/dem_fit's fit B at phi 0.80)
+  const std::string step_fit = model + " --sigma-before 0.01 --sigma 0.02 --t-step 50 --bc top --length 8.17 --points 17";
+  const auto gamma_log = run_json("fit gamma " + step + step_fit);
+  const auto gamma_csv = run_json("fit gamma " + series + step_fit);
+  expect_same_fit(gamma_log, gamma_csv, {"gamma", "gamma_err", "chi2", "points", "converged", "t", "gdot"});
+  EXPECT_EQ(gamma_log.at("points"), 100);
+  // statistics: the model is no 200-disk DEM (not converged, exit 1), but both inputs give the same
+  const std::string stats = model + " --from statistics --sigma 0.02 --t-step 50 --bc plate --length 0.05 --plate-mass 10 "
+                                    "--points 9 --transient 20 --scan-points 5 --gamma-min 1e-3 --json";
+  const auto stats_log = rheochaos_run("fit gamma " + step + stats);
+  const auto stats_csv = rheochaos_run("fit gamma " + series + stats);
+  EXPECT_EQ(stats_log.exit_code, stats_csv.exit_code);
+  expect_same_fit(json::parse(stats_log.out), json::parse(stats_csv.out), {"gamma", "chi2", "statistics", "t", "gdot", "gdot_model"});
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliFit, TheWrongLammpsLogGetsOneLineAndExitTwo) {
+  const auto dir = temp_dir("fitlammpsbad");
+  const auto rate = (lammps_logs / "rate_0.01.log").string();
+  const auto step = (lammps_logs / "stress_step.log").string();
+  const auto head = [&](const std::string& name, int lines) {  // a log cut before its thermo table
+    std::ifstream in(rate);
+    std::ofstream out(dir / name);
+    std::string line;
+    for (int i = 0; i < lines && std::getline(in, line); ++i) out << line << '\n';
+    return (dir / name).string();
+  };
+  const std::string gamma = " --sigma-before 0.01 --sigma 0.02";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"fit flowcurve " + step, "stress_step.log: a stress-controlled LAMMPS run"},
+      {"fit gamma " + rate + gamma, "rate_0.01.log: a rate-controlled LAMMPS run"},
+      {"fit gamma " + rate + " --from statistics --sigma 0.02", "rate-controlled"},
+      {"fit flowcurve " + head("cut.log", 40), "cut.log: no LAMMPS thermo table found"},
+      {"fit flowcurve " + rate + " --format csv", "rate_0.01.log:2: non-numeric entry"},
+      {"fit gamma " + head("cut2.log", 40) + gamma, "cut2.log: no LAMMPS thermo table found"},
+      {"fit flowcurve " + rate + " --format yaml", "--format 'yaml'"},
+      {"fit flowcurve " + rate + " --transient 3", "no thermo row after the transient strain 3"},
+  };
+  for (const auto& [args, mention] : cases) {
+    const auto result = rheochaos_run(args);
+    EXPECT_EQ(result.exit_code, 2) << args << "\n" << result.err;
+    EXPECT_EQ(result.err_lines(), 1) << args << "\n" << result.err;
+    EXPECT_NE(result.err.find(mention), std::string::npos) << args << "\n" << result.err;
+  }
+  std::filesystem::remove_all(dir);
+}

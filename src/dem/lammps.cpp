@@ -178,8 +178,13 @@ LammpsExport export_lammps_walls(const Particles& p, const Box& box, const Lammp
      << "fix integrate_wall wall nve\n"
      << "fix freeze frozen freeze\n"
      << "# the imposed stress sigma(t)" << (s.sigma_final ? ": a step at t_change" : "") << "\n"
-     << "variable sigma_imposed equal " << num(s.sigma);
-  if (s.sigma_final) in << "+" << num(*s.sigma_final - s.sigma) << "*(time>=" << num(s.t_change) << ")";
+     << "variable sigma_imposed equal ";
+  if (s.sigma_final) {
+    in << "(time<" << num(s.t_change) << ")*" << num(s.sigma) << "+(time>=" << num(s.t_change) << ")*"
+       << num(*s.sigma_final);
+  } else {
+    in << num(s.sigma);
+  }
   in << "\n"
      << "# every wall disk gets the mean x force plus sigma*lx/N_wall (rigid in x); no y motion\n"
      << "variable push equal v_sigma_imposed*" << num(box.lx / static_cast<double>(n_wall)) << "\n"

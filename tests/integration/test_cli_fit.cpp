@@ -382,6 +382,10 @@ TEST(CliFit, TheWrongLammpsLogGetsOneLineAndExitTwo) {
       {"fit gamma " + head("cut2.log", 40) + gamma, "cut2.log: no LAMMPS thermo table found"},
       {"fit flowcurve " + rate + " --format yaml", "--format 'yaml'"},
       {"fit flowcurve " + rate + " --transient 3", "no thermo row after the transient strain 3"},
+      // the stress-step deck of the Gamma fit's experiment
+      {"dem export-lammps --particles 100 --sigma 0.01 --sigma-final 0.02 --t-change 200 --t-end 100 --output " +
+           (dir / "deck").string(), "t_change = 200 must be in (0, t_end = 100)"},
+      {"dem export-lammps --particles 100 --sigma-final 0.02 --output " + (dir / "deck").string(), "--sigma-final needs --sigma"},
   };
   for (const auto& [args, mention] : cases) {
     const auto result = rheochaos_run(args);
@@ -389,5 +393,11 @@ TEST(CliFit, TheWrongLammpsLogGetsOneLineAndExitTwo) {
     EXPECT_EQ(result.err_lines(), 1) << args << "\n" << result.err;
     EXPECT_NE(result.err.find(mention), std::string::npos) << args << "\n" << result.err;
   }
+  EXPECT_FALSE(std::filesystem::exists(dir / "deck"));
+  const auto deck = rheochaos_run("dem export-lammps --particles 100 --sigma 0.01 --sigma-final 0.03 --t-change 40 --output " +
+                                  (dir / "deck").string());
+  ASSERT_EQ(deck.exit_code, 0) << deck.err;
+  EXPECT_NE(rheochaos::testing::slurp(dir / "deck" / "in.dem").find("variable sigma_imposed equal (time<40)*0.01+(time>=40)*0.029999999999999999"),
+            std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -144,6 +144,10 @@ TEST(LammpsFitInput, AStressControlledLogIsTheTimeSeriesTheThermoReaderWrites) {
   EXPECT_EQ(series_log.t, series_csv.t);
   EXPECT_EQ(series_log.gdot, series_csv.gdot);
   EXPECT_EQ(series_log.t.front(), 51.0);
+  // the deck's step (dem export-lammps --sigma 0.01 --sigma-final 0.02 --t-change 50), as LAMMPS ran it
+  for (const auto& sample : dem::thermo_samples(recording::read_lammps_log(log))) {
+    EXPECT_EQ(sample.sigma_imposed, sample.time < 50.0 ? 0.01 : 0.02) << sample.time;
+  }
   std::filesystem::remove_all(dir);
 }
 

@@ -1,7 +1,7 @@
 // rheochaos.fit_flowcurve, rheochaos.fit_gamma and rheochaos.fit_gamma_statistics: the
 // `fit flowcurve` and `fit gamma [--from statistics]` commands (fit::study_flow_curves,
-// fit::fit_gamma_step, fit::fit_gamma_statistics) on files, read as the CLI reads them
-// (recording/fit_files.hpp), or on arrays; the
+// fit::fit_gamma_step, fit::fit_gamma_statistics) on files — CSV files or LAMMPS logs — read as
+// the CLI reads them (recording/fit_files.hpp), or on arrays; the
 // dicts are the commands' --json (reports/fit_reports.hpp).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -37,11 +37,17 @@ struct CurveInput {
   std::optional<std::vector<bool>> jammed;  // one flag per point: a constraint g(sigma) <= 0
 };
 
-fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unestimated,
-                        std::optional<double> jammed_below, std::size_t& dropped) {
-  if (in.file) {  // as the CLI reads it
-    return recording::read_flow_curve_data(*in.file, {in.phi, ignore_errors, drop_unestimated, jammed_below}, &dropped);
+// A file (a CSV flow curve or a LAMMPS log's point) as the CLI reads it, or arrays.
+recording::FlowCurveInput load(const CurveInput& in, const recording::FlowCurveReading& reading, std::size_t& dropped) {
+  if (in.file) {
+    auto how = reading;
+    how.phi = in.phi;
+    auto input = recording::read_flow_curve_input(*in.file, how);
+    dropped += input.dropped;
+    return input;
   }
+  const bool ignore_errors = reading.ignore_errors;
+  const auto jammed_below = reading.jammed_below;
   if (!in.sigma || !in.gdot) throw std::invalid_argument("a flow curve needs sigma and gdot (or a file)");
   fit::FlowCurveData d;
   d.source = "arrays";
@@ -57,8 +63,8 @@ fit::FlowCurveData load(const CurveInput& in, bool ignore_errors, bool drop_unes
     d.jammed = *in.jammed;
   }
   if (jammed_below) d.mark_jammed_below(*jammed_below);
-  if (drop_unestimated) dropped += d.drop_unestimated_errors();
-  return d;
+  if (reading.drop_unestimated) dropped += d.drop_unestimated_errors();
+  return {std::move(d), false, 0};
 }
 
 }  // namespace
@@ -77,11 +83,19 @@ void bind_fit(py::module_& m) {
   m.def(
       "_fit_flowcurve",
       [](const std::vector<CurveInput>& curves, bool ignore_errors, bool drop_unestimated, bool no_law,
-         std::optional<double> density, std::optional<double> jammed_below, std::optional<double> constraint_tolerance) {
+         std::optional<double> density, std::optional<double> jammed_below, std::optional<double> constraint_tolerance,
+         const std::string& format, double transient, int blocks) {
         if (curves.empty()) throw std::invalid_argument("no flow curve given");
-        std::vector<fit::FlowCurveData> data;
+        recording::FlowCurveReading reading;
+        reading.ignore_errors = ignore_errors;
+        reading.drop_unestimated = drop_unestimated;
+        reading.jammed_below = jammed_below;
+        reading.format = recording::parse_data_format(format);
+        reading.lammps = {transient, blocks};
+        std::vector<recording::FlowCurveInput> inputs;
         std::size_t dropped = 0;
-        for (const auto& c : curves) data.push_back(load(c, ignore_errors, drop_unestimated, jammed_below, dropped));
+        for (const auto& c : curves) inputs.push_back(load(c, reading, dropped));
+        const auto data = recording::assemble_flow_curves(std::move(inputs));
         fit::FlowCurveStudySettings settings{!no_law, density, {}};
         settings.fit.constraint_tolerance = constraint_tolerance;
         std::optional<fit::FlowCurveStudy> s;
@@ -95,20 +109,20 @@ void bind_fit(py::module_& m) {
         return result;
       },
       py::arg("curves"), py::arg("ignore_errors"), py::arg("drop_unestimated"), py::arg("no_law"), py::arg("density"),
-      py::arg("jammed_below"), py::arg("constraint_tolerance"));
+      py::arg("jammed_below"), py::arg("constraint_tolerance"), py::arg("format"), py::arg("transient"), py::arg("blocks"));
 
   m.def(
       "_fit_gamma",
       [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
          std::optional<InputArray> t, std::optional<InputArray> gdot, std::optional<InputArray> gdot_err,
-         double sigma_before, double t_step, double gamma_min, double gamma_max) {
+         double sigma_before, double t_step, double gamma_min, double gamma_max, const std::string& format) {
         fit::StepExperiment e;
         e.run = to_run(model, spec);
         e.sigma_before = sigma_before;
         fit::StepResponseData data;
         if (file) {
           if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
-          data = recording::read_step_response(*file, t_step);
+          data = recording::read_step_response(*file, t_step, recording::parse_data_format(format));
         } else {
           if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
           const auto times = values(t, "t"), rates = values(gdot, "gdot"), errors = values(gdot_err, "gdot_err");
@@ -134,20 +148,20 @@ void bind_fit(py::module_& m) {
         return to_python(reports::to_json(*r, data));
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("gdot_err"),
-      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"));
+      py::arg("sigma_before"), py::arg("t_step"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("format"));
 
   m.def(
       "_fit_gamma_statistics",
       [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
          std::optional<InputArray> t, std::optional<InputArray> gdot, double t_start, double transient,
-         double gamma_min, double gamma_max, int scan_points, bool use_frequency) {
+         double gamma_min, double gamma_max, int scan_points, bool use_frequency, const std::string& format) {
         fit::StressRunExperiment e;
         e.run = to_run(model, spec);
         e.transient = transient;
         fit::RateSeriesData data;
         if (file) {
           if (t || gdot) throw std::invalid_argument("give a file or the arrays t, gdot, not both");
-          data = recording::read_rate_series(*file, t_start);
+          data = recording::read_rate_series(*file, t_start, recording::parse_data_format(format));
         } else {
           if (!t || !gdot) throw std::invalid_argument("give a file or the arrays t and gdot");
           const auto times = values(t, "t"), rates = values(gdot, "gdot");
@@ -170,7 +184,8 @@ void bind_fit(py::module_& m) {
         return to_python(reports::to_json(*r, data));
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("t_start"),
-      py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("use_frequency"));
+      py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("use_frequency"),
+      py::arg("format"));
 }
 
 }  // namespace rheochaos::python

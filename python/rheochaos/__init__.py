@@ -403,7 +403,8 @@ def _curve_input(curve: Any, phi: Optional[float]) -> Any:
 
 def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, ignore_errors: bool = False,
                   drop_unestimated: bool = False, no_law: bool = False, density: Optional[float] = None,
-                  jammed_below: Optional[float] = None, constraint_tolerance: Optional[float] = None) -> dict:
+                  jammed_below: Optional[float] = None, constraint_tolerance: Optional[float] = None,
+                  format: str = "auto", transient: float = 0.3, blocks: int = 10) -> dict:
     """Fits the flow curve gdot = a(phi) sigma^1/2 - b sigma + c sigma^2 to measured curves, a per
     curve and b, c shared, as ``rheochaos fit flowcurve --json``: sources, phi, a, a_err, b,
     b_err, c, c_err, sigma_c, chi2, chi2_dof, dof, points, converged, why, correlation,
@@ -413,8 +414,12 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
     ``dropped_unestimated``.
 
     Each curve is a file (the DEM's flowcurve.csv, or a CSV with sigma, gdot[, sigma_err,
-    gdot_err]) or a dict of arrays sigma, gdot (and sigma_err, gdot_err, phi). ``phi``: the
-    packing fraction of each curve, in order (default: the file's '# phi:' line).
+    gdot_err]), a LAMMPS log of a rate-controlled run (``dem export-lammps --rate``: one point,
+    the imposed rate and the mean shear stress v_sigma_xy after ``transient`` strain with its
+    error from ``blocks`` blocks; the logs of one phi form one flow curve), or a dict of arrays
+    sigma, gdot (and sigma_err, gdot_err, phi). ``format``: auto (a LAMMPS log by its banner),
+    csv or lammps. ``phi``: the packing fraction of each curve, in order (default: the file's
+    '# phi:' line, or the LAMMPS log's deck title).
     ``ignore_errors``: unit weights; ``drop_unestimated``: drop points whose error is NaN;
     ``no_law``: no a(phi) law. Jammed points (the file's ``jammed`` column, a dict's ``jammed``
     flags, or every point with rate <= ``jammed_below``) enter as constraints g(sigma) <= 0 held
@@ -434,7 +439,7 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
             raise ValueError(f"phi given {len(phi)} times for {len(curves)} curves (give it once per curve, in order)")
     inputs = [_curve_input(c, None if phi is None else phi[k]) for k, c in enumerate(curves)]
     result = _core._fit_flowcurve(inputs, bool(ignore_errors), bool(drop_unestimated), bool(no_law), density,
-                                  jammed_below, constraint_tolerance)
+                                  jammed_below, constraint_tolerance, format, float(transient), int(blocks))
     if result["dropped_unestimated"]:
         warnings.warn(f"dropped {result['dropped_unestimated']} point(s) whose error is nan", stacklevel=2)
     if not result["valid_model"]:
@@ -446,14 +451,16 @@ def fit_flowcurve(curves: Sequence[Any], phi: Optional[Sequence[float]] = None, 
 def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = None, gdot: Any = None,
               gdot_err: Any = None, t_step: float = 0.0, phi: float = 0.7975, bc: str = "walls",
               length: float = 10.0, points: int = 65, plate_mass: float = 1.0, gamma_min: float = 1e-5,
-              gamma_max: float = 1.0, **model_kwargs: Any) -> dict:
+              gamma_max: float = 1.0, format: str = "auto", **model_kwargs: Any) -> dict:
     """Fits Gamma to the mean strain rate after a stress step from ``sigma_before`` to ``sigma``
     at ``t_step``, as ``rheochaos fit gamma --json``: gamma, gamma_err, gamma_at_bound,
     gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, points, errors_given, converged,
     why, integrations, t, gdot, gdot_model, residuals, warnings.
 
     ``data``: a time_series.csv (model or DEM run; a ``mean_gdot_err`` column weights the
-    points), or give arrays ``t``, ``gdot`` (optionally ``gdot_err``); rows up to ``t_step`` are
+    points) or a LAMMPS log of the stress-control deck (``dem export-lammps --sigma``, with
+    ``--sigma-final --t-change`` for a step: Time, v_gdot; ``format`` auto | csv | lammps as in
+    fit_flowcurve), or give arrays ``t``, ``gdot`` (optionally ``gdot_err``); rows up to ``t_step`` are
     dropped. The model integrated: ``phi``, ``bc`` (walls | top | plate), ``length``,
     ``points``, ``plate_mass`` and the model keyword arguments (except gamma); the starting
     scan of Gamma spans [``gamma_min``, ``gamma_max``], and Gamma is not fitted below
@@ -468,7 +475,7 @@ def fit_gamma(data: Any = None, *, sigma_before: float, sigma: float, t: Any = N
     spec = _run_spec(phi=phi, sigma=sigma, bc=bc, length=length, points=points, plate_mass=plate_mass)
     file = None if data is None else os.fspath(data)
     arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot, gdot_err)]
-    result = _core._fit_gamma(model_spec, spec, file, *arrays, sigma_before, t_step, gamma_min, gamma_max)
+    result = _core._fit_gamma(model_spec, spec, file, *arrays, sigma_before, t_step, gamma_min, gamma_max, format)
     if not result["converged"]:
         raise FitError("the Gamma fit did not converge: " + result["why"], result)
     return result
@@ -478,7 +485,7 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
                          transient: float = 100.0, phi: float = 0.7975, bc: str = "walls", length: float = 10.0,
                          points: int = 65, plate_mass: float = 1.0, seed: int = 1, gamma_min: float = 1e-4,
                          gamma_max: float = 1.0, scan_points: int = 13, use_frequency: bool = True,
-                         **model_kwargs: Any) -> dict:
+                         format: str = "auto", **model_kwargs: Any) -> dict:
     """Fits Gamma to the statistics of a stress-controlled run at ``sigma`` (mean and standard
     deviation of the mean strain rate, dominant frequency of its spectrum), as
     ``rheochaos fit gamma --from statistics --json``: gamma, gamma_err, gamma_at_bound,
@@ -486,7 +493,8 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
     statistics (name, data, data_err, model, model_err, pull), profile_gamma, profile_chi2, dt,
     t, gdot, gdot_model, warnings.
 
-    ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled), or arrays ``t``,
+    ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled) or a LAMMPS log of
+    the stress-control deck (``format`` as in fit_gamma), or arrays ``t``,
     ``gdot``; rows up to ``t_start`` are dropped. The model runs: ``phi``, ``bc``, ``length``,
     ``points``, ``plate_mass``, the perturbation ``seed`` and the model keyword arguments
     (except gamma), sampled as the data from ``transient`` on; Gamma is scanned over
@@ -503,7 +511,7 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
     file = None if data is None else os.fspath(data)
     arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot)]
     result = _core._fit_gamma_statistics(model_spec, spec, file, *arrays, t_start, transient, gamma_min, gamma_max,
-                                         scan_points, use_frequency)
+                                         scan_points, use_frequency, format)
     if not result["converged"]:
         raise FitError("the Gamma fit did not converge: " + result["why"], result)
     return result

@@ -1,5 +1,6 @@
 """lyapunov, classify, fit_flowcurve, fit_gamma: the commands' --json from Python."""
 import math
+import pathlib
 
 import numpy as np
 import pytest
@@ -191,3 +192,30 @@ def test_fit_gamma_bad_input():
         rheochaos.fit_gamma(t=t, gdot=np.ones(30), sigma_before=None, sigma=0.4)
     with pytest.raises(TypeError):
         rheochaos.fit_gamma(t=t, gdot=np.ones(30), sigma_before=0.3, sigma=0.4, gamma=0.1)
+
+
+LAMMPS_LOGS = pathlib.Path(__file__).resolve().parents[2] / "tests" / "data" / "lammps"
+
+
+def test_fits_read_lammps_logs_as_the_cli(cli):
+    """Logs of real lmp runs of exported decks (tests/data/lammps): the readers of fit flowcurve
+    and fit gamma, from Python."""
+    logs = sorted(LAMMPS_LOGS.glob("rate_*.log"))
+    assert len(logs) == 5
+    py = rheochaos.fit_flowcurve(logs)
+    ref = cli("fit", "flowcurve", *map(str, logs))
+    assert_same(*cli_fields(py, ref))
+    assert py["phi"] == [0.78] and py["points"] == 5
+    step = LAMMPS_LOGS / "stress_step.log"
+    kw = dict(a=0.0065, b=0.438, c=146.0, sigma_before=0.01, sigma=0.02, t_step=50.0, bc="top", length=8.17, points=17)
+    gamma = rheochaos.fit_gamma(step, **kw)
+    ref = cli("fit", "gamma", str(step), "--a", "0.0065", "--b", "0.438", "--c", "146", "--sigma-before", "0.01",
+              "--sigma", "0.02", "--t-step", "50", "--bc", "top", "--length", "8.17", "--points", "17")
+    assert_same(*cli_fields(gamma, ref), rel=1e-9)
+    assert gamma["points"] == 100
+    with pytest.raises(ValueError, match="stress-controlled LAMMPS run"):
+        rheochaos.fit_flowcurve([step])
+    with pytest.raises(ValueError, match="rate-controlled LAMMPS run"):
+        rheochaos.fit_gamma(logs[0], **kw)
+    with pytest.raises(ValueError, match="--format 'xml'"):
+        rheochaos.fit_flowcurve(logs, format="xml")

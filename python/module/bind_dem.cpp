@@ -181,7 +181,7 @@ void bind_dem(py::module_& m) {
       "_dem_export_lammps",
       [](DemArgs a, const std::string& output, std::optional<double> rate, std::optional<double> strain,
          std::optional<std::uint64_t> thermo_every, std::optional<double> sigma, std::optional<double> t_end,
-         std::optional<double> layer) {
+         std::optional<double> layer, std::optional<double> sigma_final, std::optional<double> t_change) {
         if (output.empty()) throw std::invalid_argument("export_lammps needs output=DIR");
         auto& l = a.lammps;
         l.rate = rate.value_or(l.rate);
@@ -190,11 +190,13 @@ void bind_dem(py::module_& m) {
         l.sigma = sigma;
         l.t_end = t_end.value_or(l.t_end);
         l.layer = layer.value_or(l.layer);
+        l.sigma_final = sigma_final;
+        l.t_change = t_change.value_or(l.t_change);
         const auto run = a.make_run(dem::ShearProtocol{});
         return to_python(reports::to_json(rec::export_lammps_files(output, run.system, run.numerics, l)));
       },
       py::arg("args"), py::arg("output"), py::arg("rate"), py::arg("strain"), py::arg("thermo_every"), py::arg("sigma"),
-      py::arg("t_end"), py::arg("layer"));
+      py::arg("t_end"), py::arg("layer"), py::arg("sigma_final") = py::none(), py::arg("t_change") = py::none());
 
   m.def(
       "_dem_lammps_thermo",

@@ -660,12 +660,14 @@ def dem_export_lammps(output: Union[str, "os.PathLike[str]"], rate: Optional[flo
                       particles: Optional[int] = None, phi: Optional[float] = None, seed: Optional[int] = None,
                       input: Optional[str] = None, k: Optional[float] = None, eta: Optional[float] = None,
                       mu: Optional[float] = None, clip_attractive: Optional[bool] = None, dt: Optional[float] = None,
-                      skin: Optional[float] = None) -> dict:
+                      skin: Optional[float] = None, sigma_final: Optional[float] = None,
+                      t_change: Optional[float] = None) -> dict:
     """A LAMMPS deck (in.dem) and data file (data.dem) in ``output`` for the same system and
     protocol, as ``rheochaos dem export-lammps --json`` (data, input, steps, particles,
     configuration for shear, gap for stress control): shear at ``rate`` [0.01] up to ``strain``
     [1], thermo rows every ``thermo_every`` [20] steps; or, with ``sigma``, the stress-control deck
-    (walls, boundary layer ``layer`` [1.5] largest diameters) up to ``t_end`` [100]. The system
+    (walls, boundary layer ``layer`` [1.5] largest diameters) up to ``t_end`` [100], with
+    ``sigma_final`` a stress step to it at ``t_change`` (the Gamma fit's experiment). The system
     arguments are dem_shear's; None means the CLI's default. Run it with ``cd output && lmp -in
     in.dem`` and read the log back with :func:`dem_lammps_thermo`."""
     args = _core.DemArgs()
@@ -675,7 +677,8 @@ def dem_export_lammps(output: Union[str, "os.PathLike[str]"], rate: Optional[flo
             setattr(args, key, value)
     if input is not None:
         args.input = os.fspath(input)
-    return _core._dem_export_lammps(args, os.fspath(output), rate, strain, thermo_every, sigma, t_end, layer)
+    return _core._dem_export_lammps(args, os.fspath(output), rate, strain, thermo_every, sigma, t_end, layer,
+                                    sigma_final, t_change)
 
 
 def dem_lammps_thermo(log: Union[str, "os.PathLike[str]"], transient: float = 0.0, blocks: int = 10,

@@ -173,6 +173,14 @@ def test_lammps_export_and_thermo_are_the_cli_json(cli, tmp_path):
             assert a.read() == b.read(), name
     with pytest.raises(ValueError, match="output"):
         rheochaos.dem_export_lammps("", particles=60)
+    step = rheochaos.dem_export_lammps(tmp_path / "pystep", sigma=0.01, sigma_final=0.02, t_change=5, t_end=10,
+                                       particles=60)
+    ref = cli("dem", "export-lammps", "--sigma", "0.01", "--sigma-final", "0.02", "--t-change", "5", "--t-end", "10",
+              "--particles", "60", "--output", str(tmp_path / "clistep"))
+    assert_same(*cli_fields(step, ref, ignore=("data", "input")))
+    with open(tmp_path / "pystep" / "in.dem", encoding="utf-8") as a, open(tmp_path / "clistep" / "in.dem",
+                                                                          encoding="utf-8") as b:
+        assert a.read() == b.read()
     lmp = shutil.which("lmp") or "/usr/bin/lmp"
     if not os.path.exists(lmp):
         pytest.skip("no LAMMPS (lmp) to run the deck")

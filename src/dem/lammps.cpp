@@ -341,7 +341,18 @@ double thermo_rate(const ThermoTable& t) {
     throw std::invalid_argument("LAMMPS thermo output has " + std::to_string(time.size()) +
                                 " rows: too few to give the shear rate");
   }
-  return (strain.back() - strain.front()) / (time.back() - time.front());
+  const double rate = (strain.back() - strain.front()) / (time.back() - time.front());
+  // one imposed rate: v_strain linear in Time to the log's printed digits (8 significant)
+  const double span = std::fabs(strain.back() - strain.front());
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    const double deviation = std::fabs(strain[k] - strain.front() - rate * (time[k] - time.front()));
+    if (!(deviation <= 1e-6 * span)) {
+      throw std::invalid_argument("LAMMPS thermo output: v_strain is not linear in Time (off by " +
+                                  base::format_value(deviation) + " at Time " + base::format_value(time[k]) +
+                                  "): not one imposed rate");
+    }
+  }
+  return rate;
 }
 
 ThermoStress thermo_stress(const ThermoTable& t, double transient, int blocks) {

@@ -104,7 +104,11 @@ LammpsFlowPoint read_lammps_flow_point(const std::filesystem::path& path, const 
   }
   LammpsFlowPoint point;
   point.phi = lammps_log_phi(path);
-  point.rate = dem::thermo_rate(table);
+  try {
+    point.rate = dem::thermo_rate(table);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(name + ": " + e.what());
+  }
   const auto sigma = table.column("v_sigma_xy");
   const auto strain = table.column("v_strain");
   std::vector<double> kept;

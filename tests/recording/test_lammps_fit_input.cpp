@@ -163,6 +163,8 @@ TEST(LammpsFitInput, TheWrongLogIsRefusedByName) {
        "no LAMMPS thermo table"},
       {refusal([&] { (void)recording::read_flow_curve_input(edited(dir, rate_log("0.01"), "v_sigma_xy", "v_sxy"), how); }),
        "has no column 'v_sigma_xy'"},
+      {refusal([&] { (void)recording::read_flow_curve_input(edited(dir, rate_log("0.005"), "   10         0.05 ", "   10         0.06 "), how); }),
+       "edited_rate_0.005.log: LAMMPS thermo output: v_strain is not linear in Time (off by 0.0099"},
       {refusal([&] { (void)recording::read_rate_series(edited(dir, step, "v_gdot", "v_rate"), 0.0); }),
        "has no column 'v_gdot'"},
       {refusal([&] {

@@ -95,7 +95,8 @@ enum class ThermoControl { rate, stress, unknown };
 [[nodiscard]] ThermoControl thermo_control(const ThermoTable& table);
 // The imposed shear rate of a rate-controlled log: v_strain's change over Time's, first to last
 // row (the deck's v_strain is time·rate). Throws std::invalid_argument without Time or
-// v_strain or with fewer than two rows.
+// v_strain, with fewer than two rows, or if v_strain is not linear in Time to 10⁻⁶ of its span
+// (runs of one log at different rates: not one point).
 [[nodiscard]] double thermo_rate(const ThermoTable& table);
 
 // Block averages of the shear stress (contact part and total) over the rows after `transient`

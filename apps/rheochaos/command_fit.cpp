@@ -1,7 +1,7 @@
-// rheochaos fit flowcurve FILE…: a(φ) per file (or per packing of LAMMPS logs) with b, c shared, the a(φ) power law for three or
-// more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
-// rheochaos fit gamma FILE: Γ from a time series of the response to a stress step, or from the
-// statistics of a stress-controlled run (--from statistics).
+// rheochaos fit flowcurve FILE…: a(φ) per file (or per packing of LAMMPS logs) with b, c shared,
+// the a(φ) power law for three or more packings, the model's units; fit.json, residuals.csv and
+// model.toml with --output. rheochaos fit gamma FILE: Γ from a time series (or LAMMPS log) of the
+// response to a stress step, or from the statistics of a stress-controlled run (--from statistics).
 #include <fstream>
 #include <iostream>
 

@@ -82,9 +82,9 @@ struct ThermoTable {
 
 // The thermo table as samples of a DEM time series (one per row; NaN where the log lacks the
 // quantity): time = Time, step = Step, strain = v_strain, sigma_xy = v_sigma_xy, sigma_xy_contact
-// = v_sigma_contact, pressure = (c_ptot[1] + c_ptot[2])/2; gamma_dot = v_gdot and wall_velocity =
-// v_vwall and sigma_imposed = v_sigma_imposed for the stress-control deck, else gamma_dot = d(v_strain)/dt (central differences,
-// one-sided at the ends). Throws std::invalid_argument if there is no Time column.
+// = v_sigma_contact, pressure = (c_ptot[1] + c_ptot[2])/2; gamma_dot = v_gdot, wall_velocity =
+// v_vwall and sigma_imposed = v_sigma_imposed for the stress-control deck, else gamma_dot =
+// d(v_strain)/dt (central differences, one-sided at the ends). Throws std::invalid_argument if there is no Time column.
 [[nodiscard]] std::vector<Sample> thermo_samples(const ThermoTable& table);
 // One line saying where each sample field comes from, for the file metadata.
 [[nodiscard]] std::string thermo_sample_sources(const ThermoTable& table);

@@ -116,6 +116,16 @@ TEST(LammpsFitInput, TheLogsOfOnePackingFormOneFlowCurveNextToCsvFiles) {
   EXPECT_EQ(sets[0].size(), 3u);
   EXPECT_EQ(sets[1].size(), 2u);
   EXPECT_EQ(sets[1].phi, 0.79);
+  // a log without its banner is read as one when told so
+  {
+    const auto bare = edited(dir, rate_log("0.01"), "LAMMPS (", "lmp (");
+    EXPECT_FALSE(recording::is_lammps_log(bare));
+    recording::FlowCurveReading told;
+    told.format = recording::DataFormat::lammps;
+    const auto point = recording::read_flow_curve_input(bare, told);
+    EXPECT_TRUE(point.lammps_point);
+    EXPECT_EQ(point.data.sigma, recording::read_flow_curve_input(rate_log("0.01"), {}).data.sigma);
+  }
   // too few rows for the blocks: a NaN error, dropped like the DEM's on request
   how = {};
   how.lammps.transient = 1.9;  // 2 rows left for 10 blocks

@@ -14,7 +14,7 @@ void add_flow_curve_fit_options(OptionTable& t, FlowCurveFitRequest& r) {
   t.positionals("files", r.files,
                 "Flow-curve files (DEM flowcurve.csv, CSV with sigma, gdot[, sigma_err, gdot_err]) or LAMMPS logs of "
                 "rate-controlled runs (one point each; the logs of one phi form one flow curve)");
-  t.numbers("phi", r.phi, "Packing fraction of each file, in order (default: the files' '# phi:' line)");
+  t.numbers("phi", r.phi, "Packing fraction of each file, in order (default: the files' '# phi:' line, a LAMMPS log's deck title)");
   t.flag("ignore-errors", r.ignore_errors, "Unit weights; errors from the scatter (chi2/dof)");
   t.flag("drop-unestimated", r.drop_unestimated, "Drop points whose error is nan (too few samples)");
   t.flag("no-law", r.no_law, "Do not fit the a(phi) power law (done for 3 or more files)");

@@ -624,6 +624,26 @@ TEST(DemLammps, ExportedStressControlDeckFlowsLikeOwnDem) {
   std::filesystem::remove_all(dir);
 }
 
+// The stress-step deck (export-lammps --sigma-final --t-change, the Γ fit's experiment) runs in
+// Debian's LAMMPS as one run whose imposed stress switches at t_change, and the wall responds.
+TEST(DemLammps, ExportedStressStepDeckStepsTheStress) {
+  if (!std::filesystem::exists("/usr/bin/lmp")) GTEST_SKIP() << "Debian's lammps not installed";
+  const auto dir = temp_dir("dem-lammps-step");
+  (void)run_json("dem export-lammps --particles 100 --phi 0.8 --seed 2 --sigma 0.01 --sigma-final 0.03 --t-change 10 "
+                 "--t-end 20 --thermo-every 20 --output " + (dir / "ls").string());
+  const auto lmp = run_shell("cd " + (dir / "ls").string() + " && /usr/bin/lmp -in in.dem -log log.lammps");
+  ASSERT_EQ(lmp.exit_code, 0) << lmp.out << lmp.err;
+  (void)run_json("dem lammps-thermo " + (dir / "ls" / "log.lammps").string() + " --output " + (dir / "th").string());
+  const auto t = csv_column(dir / "th" / "time_series.csv", "t");
+  const auto imposed = csv_column(dir / "th" / "time_series.csv", "sigma_imposed");
+  const auto gdot = csv_column(dir / "th" / "time_series.csv", "mean_gdot");
+  ASSERT_EQ(t.size(), 21u);
+  ASSERT_EQ(imposed.size(), t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) EXPECT_EQ(imposed[k], t[k] < 10.0 ? 0.01 : 0.03) << t[k];
+  EXPECT_GT(gdot.back() - gdot[10], 2.0 * (gdot[10] - gdot[5]));  // accelerates faster after the step
+  std::filesystem::remove_all(dir);
+}
+
 // The DEM runs share the model's start rules (io::RunDirectory): a new run into a directory
 // that holds one is refused without touching it; --force starts over.
 TEST(DemCli, ExistingRunDirectoryNeedsResumeOrForce) {

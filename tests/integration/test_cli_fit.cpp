@@ -340,6 +340,12 @@ TEST(CliFit, LammpsLogsFitAsTheThermoReadersOwnFiles) {
   // --phi once per log: two packings, two sets
   const auto two = run_json("fit flowcurve" + logs + " --phi 0.78 --phi 0.78 --phi 0.78 --phi 0.79 --phi 0.79 --no-law");
   EXPECT_EQ(two.at("phi"), json({0.78, 0.79}));
+  // logs and CSV files mix: the CSV file is a set of its own, after the logs' set
+  const auto mixed = run_json("fit flowcurve" + logs + " " + (dir / "flowcurve.csv").string());
+  EXPECT_EQ(mixed.at("sources").size(), 2u);
+  EXPECT_EQ(mixed.at("sources")[1], (dir / "flowcurve.csv").string());
+  const double a0 = mixed.at("a")[0].get<double>();
+  EXPECT_NEAR(mixed.at("a")[1].get<double>(), a0, 1e-9 * a0);  // the same points twice
 
   const auto step = (lammps_logs / "stress_step.log").string();
   const auto thermo = rheochaos_run("dem lammps-thermo " + step + " --output " + (dir / "step").string());

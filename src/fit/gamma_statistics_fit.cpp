@@ -31,14 +31,6 @@ double combined(double a, double b, double value, double floor, double absolute_
   return std::max({e, floor * std::abs(value), absolute_floor});
 }
 
-// The model runs' own errors (their finite-time noise) held at one run's values. Left free,
-// each evaluation's errors enter its χ², and a model whose statistics are noisier at smaller Γ
-// (slower decorrelation, larger batch-means errors) has a smaller χ² there: over 73 chaotic
-// round trips Γ came out 1.5 ± 0.3 % low.
-struct ModelErrors {
-  double mean = 0.0, std = 0.0, omega = 0.0;
-};
-
 // χ²(ln Γ) with every evaluation kept (the profile).
 struct Objective {
   const RateSeriesData& data;
@@ -48,7 +40,6 @@ struct Objective {
   bool with_frequency;
   double dt;
   std::map<double, Evaluation> evaluations;
-  std::optional<ModelErrors> frozen{};  // unset: each run's own errors (the scan)
 
   const Evaluation& at(double x) {
     if (auto it = evaluations.find(x); it != evaluations.end()) return it->second;
@@ -60,43 +51,25 @@ struct Objective {
       e.failure = error.what();
       return evaluations.emplace(x, std::move(e)).first->second;
     }
-    score(e);
-    return evaluations.emplace(x, std::move(e)).first->second;
-  }
-
-  void score(Evaluation& e) const {
     const double floor = settings.relative_error_floor;
-    e.terms.clear();
     const auto term = [&](std::string name, double d, double de, double m, double me, double absolute_floor = 0.0) {
       StatisticComparison c{std::move(name), d, de, m, std::isfinite(me) ? me : 0.0, 0.0};
       c.pull = (d - m) / combined(de, me, d, floor, absolute_floor);
       e.terms.push_back(c);
     };
-    const ModelErrors own{e.model.mean_err, e.model.std_err, e.model.omega_err};
-    const ModelErrors& errors = frozen ? *frozen : own;
-    term("mean_gdot", observed.mean, observed.mean_err, e.model.mean, errors.mean);
+    term("mean_gdot", observed.mean, observed.mean_err, e.model.mean, e.model.mean_err);
     // A standard deviation below stationary_tolerance × |mean| is a constant series to
     // round-off (analysis::analyse_spectrum): a steady run's remnant of its perturbation
     // (std ~10⁻⁹ after the transient) is no statistic to match, nor is a steady series' 0.
-    term("std_gdot", observed.std, observed.std_err, e.model.std, errors.std,
+    term("std_gdot", observed.std, observed.std_err, e.model.std, e.model.std_err,
          settings.statistics.spectrum.stationary_tolerance * std::abs(observed.mean));
     // No peak in the model's run (steady flow, or broad-band): its frequency counts as 0, so a
     // Γ without oscillation is as far from oscillating data as their frequency is from 0.
-    if (with_frequency) term("omega_peak", *observed.omega, observed.omega_err, e.model.omega.value_or(0.0), errors.omega);
+    if (with_frequency) term("omega_peak", *observed.omega, observed.omega_err, e.model.omega.value_or(0.0), e.model.omega_err);
     e.chi2 = 0.0;
     for (const auto& c : e.terms) e.chi2 += c.pull * c.pull;
+    return evaluations.emplace(x, std::move(e)).first->second;
   }
-
-  // From here on every evaluation, earlier ones included, is scored with the errors of the run at x.
-  void freeze_model_errors(double x) {
-    const Evaluation& reference = at(x);
-    if (!reference.failure.empty()) return;
-    frozen = ModelErrors{reference.model.mean_err, reference.model.std_err, reference.model.omega_err};
-    for (auto& [_, e] : evaluations) {
-      if (e.failure.empty()) score(e);
-    }
-  }
-
   double chi2(double x) {
     const double c = at(x).chi2;
     return std::isfinite(c) ? c : failed_chi2;
@@ -155,12 +128,6 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
   std::vector<double> scan;
   for (int k = 0; k < settings.scan_points; ++k) scan.push_back(lo + (hi - lo) * k / (settings.scan_points - 1));
   std::size_t best = 0;
-  for (std::size_t k = 0; k < scan.size(); ++k) {
-    if (objective.chi2(scan[k]) < objective.chi2(scan[best])) best = k;
-  }
-  // The refinement and the interval compare runs at one set of model errors, the best scan
-  // point's (which the re-scoring may move to a neighbour).
-  objective.freeze_model_errors(scan[best]);
   for (std::size_t k = 0; k < scan.size(); ++k) {
     if (objective.chi2(scan[k]) < objective.chi2(scan[best])) best = k;
   }

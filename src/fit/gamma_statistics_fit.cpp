@@ -31,7 +31,11 @@ double combined(double a, double b, double value, double floor, double absolute_
   return std::max({e, floor * std::abs(value), absolute_floor});
 }
 
-// χ²(ln Γ) with every evaluation kept (the profile).
+// χ²(ln Γ) with every evaluation kept (the profile). Each run enters with its own errors: the
+// model's finite-time noise adds var_m(Γ)/e² to the expected χ², and e² ⊃ var_m's estimate
+// compensates it. Holding the model errors at the best scan point's values instead (tried
+// 2026-12-24) moved Γ 4.2 ± 0.3 % low over 94 chaotic round trips, towards the Γ whose runs are
+// least noisy.
 struct Objective {
   const RateSeriesData& data;
   const StressRunExperiment& experiment;

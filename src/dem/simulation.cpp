@@ -1,12 +1,14 @@
 #include "rheochaos/dem/simulation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "rheochaos/base/validation.hpp"
 
@@ -214,7 +216,7 @@ struct ForcePass {
   TangentialCundallStrack tangential;
   double dt, hdt;
   bool update_history, kick;
-  bool record;  // store every pair's force (else only those of waiting particles' pairs)
+  bool record;  // store every pair's force (the last step of run(), step(), compute_forces)
   Box box;
   const std::uint32_t *first, *second, *off, *inc, *rows;
   double *xi, *pfx, *pfy, *pft;
@@ -323,43 +325,119 @@ inline void finish_kick(const ForcePass& k, std::ptrdiff_t i, double sx, double 
   }
 }
 
-// The sum over a waiting particle's pairs from the stored pair forces, in increasing pair order
-// (the order in which the pass accumulates every other particle's), and its second half-kick.
-inline void gather_kick(const ForcePass& k, std::ptrdiff_t i) {
-  double sx = 0.0, sy = 0.0, st = 0.0;
-  const std::uint32_t* const inc = k.inc;
-  const double* const pfx = k.pfx;
-  const double* const pfy = k.pfy;
-  const double* const pft = k.pft;
-  for (std::uint32_t s = k.off[i]; s < k.off[i + 1]; ++s) {
-    const std::uint32_t e = inc[s];
-    const std::uint32_t q = e >> 1;
-    if (e & 1u) {
-      sx -= pfx[q];
-      sy -= pfy[q];
-    } else {
-      sx += pfx[q];
-      sy += pfy[q];
-    }
-    st += pft[q];
+// Pair (a, b) from the two disks' lines: the force on a (px, py), the tangential force ft and the
+// tangential spring (updated in `spring`; 0 when apart); returns the contact state (0 apart, 1
+// contact, 2 at the Coulomb limit). The one evaluation of a pair's force: the thread owning a
+// disk of a pair that spans two threads' ranges evaluates it from copies of the same bits, so
+// both get the same force.
+inline std::uint8_t contact(const ForcePass& k, const Box& box, const BodyCache& bi, const BodyCache& bj, double& spring,
+                            double& px, double& py, double& ft) {
+  const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
+  const double r2 = g.dx * g.dx + g.dy * g.dy;
+  const double rs = bi.radius + bj.radius;
+  if (r2 >= rs * rs) {
+    spring = 0.0;
+    px = 0.0;
+    py = 0.0;
+    ft = 0.0;
+    return 0;
   }
-  finish_kick(k, i, sx, sy, st);
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const double nx = g.dx * inv_r;
+  const double ny = g.dy * inv_r;
+  const double overlap = rs - r;
+  const double dvx = bi.vx - bj.vx + g.dvx;
+  const double dvy = bi.vy - bj.vy;
+  const double vn = dvx * nx + dvy * ny;
+  const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
+  double meff;
+  if (bi.group == Group::free && bj.group == Group::free) {
+    meff = bi.mass * bj.mass / (bi.mass + bj.mass);
+  } else {
+    meff = (bi.group == Group::free) ? bi.mass : bj.mass;
+  }
+  const double fn = k.normal.force(overlap, vn, meff);
+  bool sliding = false;
+  ft = k.tangential.force(spring, vt, meff, fn, k.dt, sliding);
+  px = fn * nx - ft * ny;
+  py = fn * ny + ft * nx;
+  return sliding ? 2 : 1;
 }
 
+// A pair spanning two threads' ranges seen from the thread of its second disk j: the first
+// disk's line (index `src` in the array the pass reads it from: the bodies, or inside run(n) the
+// published copies) and a private copy of the pair's tangential spring, updated from the same
+// inputs as the pair's own slot (which only the first disk's thread writes).
+struct Incoming {
+  std::uint32_t src, j;
+  double xi;
+};
+
+// The incoming pairs of the particles [lo, hi): pairs (i < lo, j) in pair order (the first
+// entries of each j's incidence list, which is in pair order). src = i.
+std::vector<Incoming> incoming_pairs(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
+  std::vector<std::pair<std::uint32_t, Incoming>> found;
+  const std::uint32_t q_lo = k.rows[lo];
+  for (std::ptrdiff_t j = lo; j < hi; ++j) {
+    for (std::uint32_t s = k.off[j]; s < k.off[j + 1]; ++s) {
+      const std::uint32_t q = k.inc[s] >> 1;
+      if (q >= q_lo) break;
+      found.push_back({q, Incoming{k.first[q], static_cast<std::uint32_t>(j), k.xi[q]}});
+    }
+  }
+  std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Incoming> out;
+  out.reserve(found.size());
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
+
+// The incoming pairs' forces added to their second disks' sums, in pair order: before the pass
+// over the range, so that every disk's sum runs over its pairs in increasing pair order, as on
+// one thread (the sums start from zero). `src` holds the first disks' lines.
+void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, const BodyCache* src) {
+  const Box box = k.box;
+  const bool update_history = k.update_history;
+  for (Incoming& e : in) {
+    const std::uint32_t j = e.j;
+    double spring = e.xi, px, py, ft;
+    const std::uint8_t s = contact(k, box, src[e.src], k.body[j], spring, px, py, ft);
+    if (update_history) e.xi = spring;
+    if (s == 0) continue;
+    k.fx[j] -= px;
+    k.fy[j] -= py;
+    k.tq[j] += ft;
+  }
+}
+
+// Where a pass reads the lines of other threads' disks inside run(n): `read` holds the copies
+// published at the last step, `slots` the slot of each outgoing pair's second disk in the
+// thread's pair order, and the pass publishes its own boundary disks' lines (BodyCache::ghost)
+// into `publish` after their drift (two buffers alternate: a thread writes one while the others
+// still read the other).
+struct Ghosts {
+  const BodyCache* read = nullptr;
+  const std::uint32_t* slots = nullptr;
+  BodyCache* publish = nullptr;
+};
+
 // Particles [lo, hi) in blocks of 32: the pairs (i, j > i) of the block's particles in pair
-// order, each pair's force added to both particles' sums (p.fx, p.fy, and Σ F_t in p.torque;
-// zero at the start of the pass), then each particle's torque and second half-kick — all pairs
-// of particle i are done by then (a pair (a, i) has a < i, and no later pair reads i). Every
-// particle's sum thus runs over its pairs in increasing pair order, whatever the threads (and as
-// the gather from stored pair forces did before). A thread writes the sums of its own particles
-// only: a particle with a pair evaluated by an earlier thread (`waits`, all of whose pairs have
-// their forces stored) is summed after the barrier by gather_kick. The pair forces of the other
-// pairs are stored only where `record` (the last step of run(), step(), compute_forces): they
-// are observable only between steps (measure, fields, snapshots), and not storing them spares
-// the pass 24 bytes per pair written and read back. (A branch-free contact loop, computing every
-// listed pair and selecting, ran at 0.6× this speed: more instructions cost more than the
-// mispredicted contact/sliding branches save.)
-double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const Drift* drift) {
+// order, each pair's force added to i's sum and, if j is in the range, to j's (p.fx, p.fy, and
+// Σ F_t in p.torque; they start from zero plus the incoming pairs'), then each particle's torque
+// and second half-kick — all pairs of particle i are done by then (a pair (a, i) has a < i, and
+// no later pair reads i). Every particle's sum thus runs over its pairs in increasing pair
+// order, whatever the threads. A pair whose j is in a later thread's range (they come last in
+// i's row) adds to i only; j's thread evaluates it too (incoming_pass), so no pair force crosses
+// threads. kGhosts (run(n) on several threads): j's line is read from the published copies, and
+// the boundary disks are published after their drift. The pair forces are stored only where
+// `record` (the last step of run(), step(), compute_forces): they are observable only between
+// steps (measure, fields, snapshots), and not storing them spares the pass 24 bytes per pair
+// written and read back. (A branch-free contact loop, computing every listed pair and selecting,
+// ran at 0.6× this speed: more instructions cost more than the mispredicted contact/sliding
+// branches save.)
+template <bool kGhosts>
+double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const Drift* drift, Ghosts gh) {
   const std::uint32_t* const second = k.second;
   const std::uint32_t* const rows = k.rows;
   double* const xi = k.xi;
@@ -370,102 +448,58 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
   double* const fy = k.fy;
   double* const tq = k.tq;
   std::uint8_t* const state = k.state;
-  const BodyCache* const body = k.body;
+  BodyCache* const body = k.body;
   const Box box = k.box;
-  const double dt = k.dt;
   const bool update_history = k.update_history;
   const bool record = k.record;
+  const auto end = static_cast<std::uint32_t>(hi);
+  const std::uint32_t* slot = gh.slots;
   double max2 = 0.0;
   constexpr std::ptrdiff_t block = 32;
   for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
     const std::ptrdiff_t b1 = std::min(hi, b0 + block);
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
       const BodyCache& bi = body[i];
-      const bool own_i = bi.waits == 0;
       double sx = fx[i], sy = fy[i], st = tq[i];
       const std::uint32_t q1 = rows[i + 1];
       for (std::uint32_t q = rows[i]; q < q1; ++q) {
         const std::uint32_t j = second[q];
-        const BodyCache& bj = body[j];
-        const bool store = record || !own_i || bj.waits != 0;
-        const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
-        const double r2 = g.dx * g.dx + g.dy * g.dy;
-        const double rs = bi.radius + bj.radius;
-        if (r2 >= rs * rs) {
-          // (skipping these stores where the pair was apart already, to keep its lines clean, ran
-          // at 0.9x the speed at N = 8000)
-          if (update_history) xi[q] = 0.0;
-          state[q] = 0;
-          if (store) {
-            pfx[q] = 0.0;
-            pfy[q] = 0.0;
-            pft[q] = 0.0;
-          }
-          continue;
-        }
-        const double r = std::sqrt(r2);
-        const double inv_r = 1.0 / r;
-        const double nx = g.dx * inv_r;
-        const double ny = g.dy * inv_r;
-        const double overlap = rs - r;
-        const double dvx = bi.vx - bj.vx + g.dvx;
-        const double dvy = bi.vy - bj.vy;
-        const double vn = dvx * nx + dvy * ny;
-        const double vt = -dvx * ny + dvy * nx - (bi.radius * bi.omega + bj.radius * bj.omega);
-        double meff;
-        if (bi.group == Group::free && bj.group == Group::free) {
-          meff = bi.mass * bj.mass / (bi.mass + bj.mass);
-        } else {
-          meff = (bi.group == Group::free) ? bi.mass : bj.mass;
-        }
-        const double fn = k.normal.force(overlap, vn, meff);
-        bool sliding = false;
-        double spring = xi[q];
-        const double ft = k.tangential.force(spring, vt, meff, fn, dt, sliding);
+        const bool mine = j < end;
+        const BodyCache& bj = (kGhosts && !mine) ? gh.read[*slot++] : body[j];
+        // (skipping the stores where the pair was apart already, to keep its lines clean, ran at
+        // 0.9x the speed at N = 8000)
+        double spring = xi[q], px, py, ft;
+        const std::uint8_t s = contact(k, box, bi, bj, spring, px, py, ft);
         if (update_history) xi[q] = spring;
-        const double px = fn * nx - ft * ny;
-        const double py = fn * ny + ft * nx;
-        state[q] = sliding ? 2 : 1;
-        if (store) {
+        state[q] = s;
+        if (record) {
           pfx[q] = px;
           pfy[q] = py;
           pft[q] = ft;
         }
+        if (s == 0) continue;  // (0.0 + a = a: the sums skip the apart pairs' zeros)
         sx += px;
         sy += py;
         st += ft;
-        if (bj.waits == 0) {
+        if (mine) {
           fx[j] -= px;
           fy[j] -= py;
           tq[j] += ft;
         }
       }
-      if (own_i) {
-        fx[i] = sx;
-        fy[i] = sy;
-        tq[i] = st;
-      }
+      fx[i] = sx;
+      fy[i] = sy;
+      tq[i] = st;
     }
     for (std::ptrdiff_t i = b0; i < b1; ++i) {
-      if (body[i].waits != 0) continue;
       finish_kick(k, i, fx[i], fy[i], tq[i]);
-      if (drift != nullptr) max2 = std::max(max2, kick_drift<true>(k, *drift, i));
+      if (drift != nullptr) {
+        max2 = std::max(max2, kick_drift<true>(k, *drift, i));
+        if (kGhosts && body[i].ghost != BodyCache::kNoGhost) gh.publish[body[i].ghost] = body[i];
+      }
     }
   }
   return max2;
-}
-
-// The particles of [lo, hi) with a pair evaluated by an earlier thread (their first pair, the
-// one with the smallest index, comes before the range's first pair rows[lo]): marked `waits`
-// and listed in `waiting`; the others' marks cleared. Their sums are zeroed with the others'.
-void mark_waiting(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi, std::vector<std::ptrdiff_t>& waiting) {
-  waiting.clear();
-  const std::uint32_t q_lo = k.rows[lo];
-  for (std::ptrdiff_t i = lo; i < hi; ++i) {
-    const bool w = k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo;
-    k.body[i].waits = w ? 1 : 0;
-    if (w) waiting.push_back(i);
-  }
 }
 
 void zero_sums(const ForcePass& k, std::ptrdiff_t lo, std::ptrdiff_t hi) {
@@ -549,24 +583,43 @@ double next_shift(const Box& b, double dt) {
   return (b.periodic_y && ds != 0.0) ? wrap(b.shift + ds, b.lx) : b.shift;
 }
 
-// A thread's list of particles summed after the barrier, moved out of its shared slot so that
-// the pushes touch no memory shared with the other threads (the slots' headers share a line).
-class WaitingList {
- public:
-  explicit WaitingList(std::vector<std::ptrdiff_t>& slot) : slot_(slot) { list_.swap(slot_); list_.clear(); }
-  ~WaitingList() { list_.swap(slot_); }
-  WaitingList(const WaitingList&) = delete;
-  WaitingList& operator=(const WaitingList&) = delete;
-  std::vector<std::ptrdiff_t>& get() { return list_; }
-
- private:
-  std::vector<std::ptrdiff_t>& slot_;
-  std::vector<std::ptrdiff_t> list_;
+// The per-step barrier of run(n), which also reduces the largest displacement: one cache line
+// per thread holding its arrival count and its value (two slots: a thread may post step s + 1
+// while a slower one still reads step s); a thread posts its line and waits for the others'
+// (each line crosses to each other thread once per step). It spins briefly, then yields the
+// core (on a loaded machine a thread spinning for a descheduled one would hold the core).
+struct alignas(64) StepFlag {
+  std::atomic<std::uint64_t> arrived{0};
+  double value[2] = {0.0, 0.0};
 };
 
-struct alignas(64) PaddedDouble {
-  double value = 0.0;
-};
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Posts thread t's arrival at step `count` (1, 2, …) with `mine`; returns the largest value of
+// the team at that step once every thread has arrived.
+double arrive_and_max(StepFlag* flags, int team, int t, std::uint64_t count, double mine) {
+  const std::size_t slot = count & 1u;
+  flags[t].value[slot] = mine;
+  flags[t].arrived.store(count, std::memory_order_release);
+  double m = mine;
+  for (int u = 0; u < team; ++u) {
+    if (u == t) continue;
+    int spins = 0;
+    while (flags[u].arrived.load(std::memory_order_acquire) < count) {
+      if (++spins < 4000) {
+        spin_pause();
+      } else {
+        std::this_thread::yield();
+      }
+    }
+    m = std::max(m, flags[u].value[slot]);
+  }
+  return m;
+}
 
 }  // namespace
 
@@ -575,7 +628,6 @@ int Simulation::team_size() const {
 }
 
 void Simulation::refresh_bodies() {
-  waits_marked_ = false;
   const std::size_t n = p_.size();
   bodies_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -592,27 +644,21 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   const std::uint32_t* rows = rows_.data();
   const int nt = team_size();
   // One pass over the particles (force_pass); a thread owns the particles [lo, hi), split at
-  // equal pair counts; the particles waiting for another thread's pairs follow the one barrier.
-  if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
-  bool marked = waits_marked_;
+  // equal pair counts, and evaluates the pairs (i < lo, j in its range) itself first
+  // (incoming_pass): the lines are not written during this pass (the kick goes to Particles),
+  // and the one barrier keeps the first disks' threads from updating the springs before.
 #pragma omp parallel num_threads(nt)
   {
     const auto [t, team, lo, hi] = thread_slice(rows, n);
-    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
-    std::vector<std::ptrdiff_t>& waiting = list.get();
+    (void)t;
     zero_sums(k, lo, hi);
-    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
     if (team > 1) {
+      std::vector<Incoming> in = incoming_pairs(k, lo, hi);
+      incoming_pass(k, in, k.body);
 #pragma omp barrier
     }
-    (void)force_pass(k, lo, hi, nullptr);
-    if (team > 1) {
-#pragma omp barrier
-      for (const std::ptrdiff_t i : waiting) gather_kick(k, i);
-    }
-    if (t == 0) marked = team > 1;
+    (void)force_pass<false>(k, lo, hi, nullptr, Ghosts{});
   }  // omp parallel
-  waits_marked_ = marked;
   wall_force_ = 0.0;
   if (wall_.enabled) {
     const Group* grp = p_.group.data();
@@ -704,17 +750,20 @@ void Simulation::run(std::uint64_t n_steps) {
 
 std::uint64_t Simulation::run_segment(std::uint64_t left) {
   // Steps of one team of threads without a rebuild: per step one sweep over the thread's range —
-  // the pairs, the sums, the second half-kick and, disk by disk as each is complete, the first
-  // half (kick, drift) of the next step —, a barrier, the particles waiting for another thread's
-  // pairs (summed from the stored pair forces, kicked and drifted), a barrier that also reduces
-  // the largest displacement for the rebuild decision (taken alike by every thread): two
-  // barriers per step. Between the barriers the disks' positions and velocities live in their
-  // BodyCache lines only (one 64-byte line per disk and step instead of eight arrays); Particles
-  // is brought up to date at the end. Returns the steps done: until the last step of run() (no
-  // first half after it) or a rebuild or sort is due (the next step's first half is then done).
-  // (The fused sweep ran at 0.9x the speed of two sweeps in an earlier round, when it streamed
-  // ~25 arrays; with the BodyCache as the state it streams ~11, runs as fast as two sweeps and
-  // has 38 % fewer simulated L2 misses at N = 32 000: notes/dem.md.)
+  // the incoming pairs (first disk in an earlier thread's range), the pairs, the sums, the second
+  // half-kick and, disk by disk as each is complete, the first half (kick, drift) of the next
+  // step —, then one barrier that also reduces the largest displacement for the rebuild decision
+  // (taken alike by every thread). Each thread evaluates every pair of its disks (a pair spanning
+  // two ranges twice, once by each thread, from the same bits), so no pair force crosses threads;
+  // what crosses is the boundary disks' lines, which their threads publish after the drift into
+  // one of two buffers (the other threads read the previous step's buffer meanwhile). Between the
+  // barriers the disks' positions and velocities live in their BodyCache lines only (one 64-byte
+  // line per disk and step instead of eight arrays); Particles is brought up to date at the end.
+  // Returns the steps done: until the last step of run() (no first half after it) or a rebuild or
+  // sort is due (the next step's first half is then done). (The fused sweep ran at 0.9x the speed
+  // of two sweeps in an earlier round, when it streamed ~25 arrays; with the BodyCache as the
+  // state it streams ~11, runs as fast as two sweeps and has 38 % fewer simulated L2 misses at
+  // N = 32 000: notes/dem.md.)
   if (!bodies_valid_) refresh_bodies();
   ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
   k.body = bodies_.data();
@@ -727,27 +776,52 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   const double affine_step = std::fabs(flow) * pair_reach_ * dt;
   const double skin = settings_.skin;
   const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
-  if (waiting_.size() < static_cast<std::size_t>(nt)) waiting_.resize(static_cast<std::size_t>(nt));
-  std::vector<PaddedDouble> max_of(static_cast<std::size_t>(nt));
-  std::vector<const std::vector<std::ptrdiff_t>*> published(static_cast<std::size_t>(nt));
+  std::vector<StepFlag> flags(static_cast<std::size_t>(nt));
+  std::vector<std::uint32_t> published(static_cast<std::size_t>(nt) + 1, 0);  // published lines per thread, then offsets
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
-  bool marked = waits_marked_;
 #pragma omp parallel num_threads(nt)
   {
     const auto [t, team, lo, hi] = thread_slice(rows, n);
-    WaitingList list(waiting_[static_cast<std::size_t>(t)]);
-    std::vector<std::ptrdiff_t>& waiting = list.get();
-    // The waiting particles (all in the later threads' ranges) are the same at every step of the
-    // segment: found before its first pass, then shared out evenly among the threads after the
-    // barrier (each is touched by one thread only between the two barriers).
+    BodyCache* const body = k.body;
     zero_sums(k, lo, hi);  // (zero already after the first half; kept for robustness)
-    if (team > 1 || marked) mark_waiting(k, lo, hi, waiting);
-    published[static_cast<std::size_t>(t)] = &waiting;
-    if (team > 1) {  // the marks are read by the other threads' passes
+    // The boundary disks: those with a pair evaluated by another thread (a pair from an earlier
+    // range, or one into a later range: the last of its row). Counted, then given consecutive
+    // slots in the buffers of published lines.
+    std::vector<Incoming> in;
+    std::vector<std::uint32_t> pub, slots;
+    if (team > 1) {
+      in = incoming_pairs(k, lo, hi);  // (the springs copied before any thread updates them)
+      const std::uint32_t q_lo = rows[lo];
+      const auto end = static_cast<std::uint32_t>(hi);
+      for (std::ptrdiff_t i = lo; i < hi; ++i) {
+        const bool from_earlier = k.off[i] < k.off[i + 1] && (k.inc[k.off[i]] >> 1) < q_lo;
+        const bool into_later = rows[i] < rows[i + 1] && k.second[rows[i + 1] - 1] >= end;
+        body[i].ghost = BodyCache::kNoGhost;
+        if (from_earlier || into_later) pub.push_back(static_cast<std::uint32_t>(i));
+      }
+      published[static_cast<std::size_t>(t) + 1] = static_cast<std::uint32_t>(pub.size());
 #pragma omp barrier
+#pragma omp single
+      {
+        for (int u = 0; u < team; ++u) published[static_cast<std::size_t>(u) + 1] += published[static_cast<std::size_t>(u)];
+        for (auto& g : ghosts_) {
+          if (g.size() < published.back()) g.resize(published.back());
+        }
+      }  // (implicit barrier)
+      const std::uint32_t base = published[static_cast<std::size_t>(t)];
+      for (std::size_t s = 0; s < pub.size(); ++s) {
+        body[pub[s]].ghost = base + static_cast<std::uint32_t>(s);
+        ghosts_[0][base + s] = body[pub[s]];
+      }
+#pragma omp barrier
+      for (Incoming& e : in) e.src = body[e.src].ghost;  // (a field no pass writes)
+      for (std::ptrdiff_t i = lo; i < hi; ++i) {  // the outgoing pairs' second disks, in pair order
+        for (std::uint32_t q = rows[i]; q < rows[i + 1]; ++q) {
+          if (k.second[q] >= end) slots.push_back(body[k.second[q]].ghost);
+        }
+      }
     }
-    std::vector<std::ptrdiff_t> share;
     ForcePass pass = k;
     pass.body_state = true;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
@@ -757,46 +831,25 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     for (;;) {
       const bool last = steps + 1 == left;
       d.box.shift = next_shift(pass.box, dt);
-      double mine = 0.0;
       pass.record = last;  // the pair forces are observable after run() only
-      mine = force_pass(pass, lo, hi, last ? nullptr : &d);
+      double mine = 0.0;
       if (team > 1) {
-#pragma omp barrier
-      }
-      if (steps == 0) {
-        std::size_t total = 0;
-        for (const auto* w : published) total += w->size();
-        const std::size_t from = total * static_cast<std::size_t>(t) / static_cast<std::size_t>(team);
-        const std::size_t to = total * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(team);
-        std::size_t at = 0;
-        for (const auto* w : published) {
-          for (const std::ptrdiff_t i : *w) {
-            if (at >= from && at < to) share.push_back(i);
-            ++at;
-          }
-        }
-      }
-      for (const std::ptrdiff_t i : share) {
-        gather_kick(pass, i);
-        if (!last) mine = std::max(mine, kick_drift<true>(pass, d, i));
+        const std::size_t now = steps & 1u;
+        incoming_pass(pass, in, ghosts_[now].data());
+        mine = force_pass<true>(pass, lo, hi, last ? nullptr : &d,
+                                Ghosts{ghosts_[now].data(), slots.data(), ghosts_[now ^ 1u].data()});
+      } else {
+        mine = force_pass<false>(pass, lo, hi, last ? nullptr : &d, Ghosts{});
       }
       ++steps;
       if (last) break;
-      max_of[static_cast<std::size_t>(t)].value = mine;
-      if (team > 1) {
-#pragma omp barrier
-      }
-      reduced = 0.0;
-      for (const PaddedDouble& v : max_of) reduced = std::max(reduced, v.value);
+      reduced = team > 1 ? arrive_and_max(flags.data(), team, t, steps, mine) : mine;
       pass.box.shift = d.box.shift;
       affine += affine_step;
       if (sort_due(first_step + steps) || 2.0 * std::sqrt(reduced) + affine >= skin) break;
     }
-    if (team > 1) {  // the lists in `published` are read until every thread is here
-#pragma omp barrier
-    }
-    for (std::ptrdiff_t i = lo; i < hi; ++i) {  // Particles up to date (the shares' disks too)
-      const BodyCache& b = k.body[i];
+    for (std::ptrdiff_t i = lo; i < hi; ++i) {  // Particles up to date
+      const BodyCache& b = body[i];
       k.x[i] = b.x;
       k.y[i] = b.y;
       k.vx[i] = b.vx;
@@ -807,7 +860,6 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       done = steps;
       max2 = reduced;
       shift = pass.box.shift;
-      marked = team > 1;
     }
   }  // omp parallel
   // the clock, in the order step() advances it
@@ -821,7 +873,6 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   box_.shift = shift;
   if (drifted || done > 1) max_disp_ = std::sqrt(max2);
   steps_ += done;
-  waits_marked_ = marked;
   wall_force_ = 0.0;
   return done;
 }

@@ -83,12 +83,13 @@ struct Snapshot {
 // The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
 // eight arrays): a copy of Particles kept current by the simulation, and inside run(n) the
 // disks' positions and velocities themselves (Particles updated at each rebuild) (internal).
-// `waits`: the disk has a pair evaluated by an earlier thread; its force is summed after the
-// barrier from the stored pair forces (the others' are accumulated in the pass).
+// `ghost`: inside run(n) on several threads, the slot where the disk's line is published for the
+// other threads after each drift (kNoGhost: no other thread reads it).
 struct alignas(64) BodyCache {
+  static constexpr std::uint32_t kNoGhost = 0xffffffffu;
   double x, y, vx, vy, omega, radius, mass;
   Group group;
-  std::uint8_t waits = 0;
+  std::uint32_t ghost = kNoGhost;
 };
 
 class Simulation {
@@ -174,10 +175,9 @@ class Simulation {
   double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
-  std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
-  bool waits_marked_ = false;      // some bodies_[i].waits may be set (by a pass on several threads)
+  std::array<std::vector<BodyCache>, 2> ghosts_;  // run(n) on several threads: the boundary disks' lines, published
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

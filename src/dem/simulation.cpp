@@ -204,6 +204,7 @@ void Simulation::index_rows() {
   rows_.assign(n + 1, 0);
   for (const std::uint32_t i : pairs_.first) ++rows_[i + 1];
   for (std::size_t i = 0; i < n; ++i) rows_[i + 1] += rows_[i];
+  split_ranges();
 }
 
 namespace {
@@ -560,20 +561,26 @@ std::ptrdiff_t split_at(const std::uint32_t* rows, std::ptrdiff_t n, int part, i
   return std::lower_bound(rows, rows + n, static_cast<std::uint32_t>(target)) - rows;
 }
 
-// The calling thread's number, the team's size and the particles [lo, hi) it owns (split_at);
-// called inside a parallel region.
+// The calling thread's number, the team's size and the particles [lo, hi) it owns: from
+// `splits` (Simulation::split_ranges) if made for this team, else split_at; called inside a
+// parallel region.
 struct ThreadSlice {
   int thread = 0, team = 1;
   std::ptrdiff_t lo = 0, hi = 0;
 };
-ThreadSlice thread_slice(const std::uint32_t* rows, std::ptrdiff_t n) {
+ThreadSlice thread_slice(const std::uint32_t* rows, std::ptrdiff_t n, const std::vector<std::ptrdiff_t>& splits) {
   ThreadSlice s;
 #ifdef _OPENMP
   s.thread = omp_get_thread_num();
   s.team = omp_get_num_threads();
 #endif
-  s.lo = split_at(rows, n, s.thread, s.team);
-  s.hi = split_at(rows, n, s.thread + 1, s.team);
+  if (splits.size() == static_cast<std::size_t>(s.team) + 1) {
+    s.lo = splits[static_cast<std::size_t>(s.thread)];
+    s.hi = splits[static_cast<std::size_t>(s.thread) + 1];
+  } else {
+    s.lo = split_at(rows, n, s.thread, s.team);
+    s.hi = split_at(rows, n, s.thread + 1, s.team);
+  }
   return s;
 }
 
@@ -623,6 +630,34 @@ double arrive_and_max(StepFlag* flags, int team, int t, std::uint64_t count, dou
 
 }  // namespace
 
+void Simulation::split_ranges() {
+  // Equal work per thread: a thread evaluates the pairs of its rows and, a second time, the pairs
+  // reaching into its range from an earlier one (counted with the equal-pair split, which the
+  // balanced one moves by a few disks only).
+  const int team = team_size();
+  splits_.clear();
+  if (team < 2) return;
+  const auto n = static_cast<std::ptrdiff_t>(p_.size());
+  const std::uint32_t* rows = rows_.data();
+  std::vector<std::uint32_t> owner(static_cast<std::size_t>(n));
+  for (int t = 0; t < team; ++t) {
+    const std::ptrdiff_t lo = split_at(rows, n, t, team), hi = split_at(rows, n, t + 1, team);
+    std::fill(owner.begin() + lo, owner.begin() + hi, static_cast<std::uint32_t>(t));
+  }
+  std::vector<std::uint64_t> work(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const std::uint32_t j = pairs_.second[q];
+    if (owner[pairs_.first[q]] != owner[j]) ++work[j + 1];
+  }
+  for (std::ptrdiff_t i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += work[static_cast<std::size_t>(i)] + (rows[i + 1] - rows[i]);
+  splits_.assign(static_cast<std::size_t>(team) + 1, n);
+  splits_[0] = 0;
+  for (int t = 1; t < team; ++t) {
+    const std::uint64_t target = work.back() * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(team);
+    splits_[static_cast<std::size_t>(t)] = std::lower_bound(work.begin(), work.end() - 1, target) - work.begin();
+  }
+}
+
 int Simulation::team_size() const {
   return std::max(1, std::min<int>(thread_count(settings_.threads), static_cast<int>(p_.size())));
 }
@@ -649,7 +684,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   // and the one barrier keeps the first disks' threads from updating the springs before.
 #pragma omp parallel num_threads(nt)
   {
-    const auto [t, team, lo, hi] = thread_slice(rows, n);
+    const auto [t, team, lo, hi] = thread_slice(rows, n, splits_);
     (void)t;
     zero_sums(k, lo, hi);
     if (team > 1) {
@@ -782,7 +817,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   double shift = box_.shift, max2 = 0.0;
 #pragma omp parallel num_threads(nt)
   {
-    const auto [t, team, lo, hi] = thread_slice(rows, n);
+    const auto [t, team, lo, hi] = thread_slice(rows, n, splits_);
     BodyCache* const body = k.body;
     zero_sums(k, lo, hi);  // (zero already after the first half; kept for robustness)
     // The boundary disks: those with a pair evaluated by another thread (a pair from an earlier

@@ -155,6 +155,7 @@ class Simulation {
   std::uint64_t run_segment(std::uint64_t left);
   void set_wall_geometry_from_state();
   void index_rows();
+  void split_ranges();  // splits_ for the team (after index_rows)
   void refresh_bodies();
 
   Particles p_;
@@ -175,6 +176,7 @@ class Simulation {
   double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
+  std::vector<std::ptrdiff_t> splits_;  // thread t owns the particles splits_[t] … splits_[t + 1] (empty: one thread)
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
   std::array<std::vector<BodyCache>, 2> ghosts_;  // run(n) on several threads: the boundary disks' lines, published

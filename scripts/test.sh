@@ -6,7 +6,7 @@
 #   asan         AddressSanitizer + UndefinedBehaviorSanitizer build (build-asan/), every label
 #   tsan         ThreadSanitizer build (build-tsan/) of the `threads` tests, which run
 #                std::thread-parallel runs (OpenMP at one thread: TSan cannot see libgomp's
-#                barriers on Debian)
+#                barriers on Debian; the DEM team test annotates them, src/dem/team_sync.hpp)
 # RHEOCHAOS_SKIP_SANITIZERS=1 skips asan and tsan.
 set -euo pipefail
 cd "$(dirname "$0")/.."

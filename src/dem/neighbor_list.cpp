@@ -10,6 +10,8 @@
 #include <omp.h>
 #endif
 
+#include "team_sync.hpp"
+
 namespace rheochaos::dem {
 namespace {
 
@@ -180,8 +182,11 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
 #endif
   std::vector<std::vector<Key>> buffers(static_cast<std::size_t>(nt));
   const auto ni = static_cast<std::ptrdiff_t>(n);
+  const char fork = 0;  // (ThreadSanitizer's view of the team: team_sync.hpp)
+  detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
+    detail::team_enter(&fork);
     int t = 0;
 #ifdef _OPENMP
     t = omp_get_thread_num();
@@ -229,7 +234,9 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
       std::sort(mine.begin(), mine.end());
       for (const std::uint32_t j : mine) out.push_back(make_key(static_cast<std::uint32_t>(i), j));
     }
+    detail::team_leave(&fork);
   }
+  detail::team_join(&fork);
   std::size_t total = 0;
   for (const auto& b : buffers) total += b.size();
   std::vector<Key> keys = std::move(buffers[0]);

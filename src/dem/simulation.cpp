@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "rheochaos/base/validation.hpp"
+#include "team_sync.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -682,18 +683,25 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
   // equal pair counts, and evaluates the pairs (i < lo, j in its range) itself first
   // (incoming_pass): the lines are not written during this pass (the kick goes to Particles),
   // and the one barrier keeps the first disks' threads from updating the springs before.
+  const char fork = 0, barrier = 0;  // (ThreadSanitizer's view of the team: team_sync.hpp)
+  detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
+    detail::team_enter(&fork);
     const auto [t, team, lo, hi] = thread_slice(rows, n, splits_);
     (void)t;
     zero_sums(k, lo, hi);
     if (team > 1) {
       std::vector<Incoming> in = incoming_pairs(k, lo, hi);
       incoming_pass(k, in, k.body);
+      detail::team_release(&barrier);
 #pragma omp barrier
+      detail::team_acquire(&barrier);
     }
     (void)force_pass<false>(k, lo, hi, nullptr, Ghosts{});
+    detail::team_leave(&fork);
   }  // omp parallel
+  detail::team_join(&fork);
   wall_force_ = 0.0;
   if (wall_.enabled) {
     const Group* grp = p_.group.data();
@@ -724,11 +732,26 @@ void Simulation::integrate_first_half() {
   ForcePass k = make_pass(settings_, box_, pairs_, rows_, p_, disp_x_, disp_y_, true, true);
   if (bodies_valid_) k.body = bodies_.data();
   const auto n = static_cast<std::ptrdiff_t>(p_.size());
-  double max2 = 0.0;
   const int nt = team_size();
-  (void)nt;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : max2)
-  for (std::ptrdiff_t i = 0; i < n; ++i) max2 = std::max(max2, kick_drift<false>(k, d, i));
+  std::vector<StepFlag> max_of(static_cast<std::size_t>(nt));  // (a line per thread; the reduction by hand, which ThreadSanitizer sees)
+  const char fork = 0;
+  detail::team_fork(&fork);
+#pragma omp parallel num_threads(nt)
+  {
+    detail::team_enter(&fork);
+    int t = 0;
+#ifdef _OPENMP
+    t = omp_get_thread_num();
+#endif
+    double mine = 0.0;
+#pragma omp for schedule(static) nowait
+    for (std::ptrdiff_t i = 0; i < n; ++i) mine = std::max(mine, kick_drift<false>(k, d, i));
+    max_of[static_cast<std::size_t>(t)].value[0] = mine;
+    detail::team_leave(&fork);
+  }  // omp parallel
+  detail::team_join(&fork);
+  double max2 = 0.0;
+  for (const StepFlag& f : max_of) max2 = std::max(max2, f.value[0]);
   max_disp_ = std::sqrt(max2);
   time_ += dt;
   if (box_.periodic_y) strain_ += box_.rate * dt;
@@ -815,8 +838,11 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   std::vector<std::uint32_t> published(static_cast<std::size_t>(nt) + 1, 0);  // published lines per thread, then offsets
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
+  const char fork = 0, barrier = 0;  // (ThreadSanitizer's view of the team: team_sync.hpp)
+  detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
+    detail::team_enter(&fork);
     const auto [t, team, lo, hi] = thread_slice(rows, n, splits_);
     BodyCache* const body = k.body;
     zero_sums(k, lo, hi);  // (zero already after the first half; kept for robustness)
@@ -836,20 +862,26 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
         if (from_earlier || into_later) pub.push_back(static_cast<std::uint32_t>(i));
       }
       published[static_cast<std::size_t>(t) + 1] = static_cast<std::uint32_t>(pub.size());
+      detail::team_release(&barrier);
 #pragma omp barrier
-#pragma omp single
-      {
+      detail::team_acquire(&barrier);
+      if (t == 0) {
         for (int u = 0; u < team; ++u) published[static_cast<std::size_t>(u) + 1] += published[static_cast<std::size_t>(u)];
         for (auto& g : ghosts_) {
           if (g.size() < published.back()) g.resize(published.back());
         }
-      }  // (implicit barrier)
+      }
+      detail::team_release(&barrier);
+#pragma omp barrier
+      detail::team_acquire(&barrier);
       const std::uint32_t base = published[static_cast<std::size_t>(t)];
       for (std::size_t s = 0; s < pub.size(); ++s) {
         body[pub[s]].ghost = base + static_cast<std::uint32_t>(s);
         ghosts_[0][base + s] = body[pub[s]];
       }
+      detail::team_release(&barrier);
 #pragma omp barrier
+      detail::team_acquire(&barrier);
       for (Incoming& e : in) e.src = body[e.src].ghost;  // (a field no pass writes)
       for (std::ptrdiff_t i = lo; i < hi; ++i) {  // the outgoing pairs' second disks, in pair order
         for (std::uint32_t q = rows[i]; q < rows[i + 1]; ++q) {
@@ -896,7 +928,9 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       max2 = reduced;
       shift = pass.box.shift;
     }
+    detail::team_leave(&fork);
   }  // omp parallel
+  detail::team_join(&fork);
   // the clock, in the order step() advances it
   const bool drifted = done < left;
   for (std::uint64_t s = 0; s < done; ++s) {

@@ -327,18 +327,18 @@ inline void finish_kick(const ForcePass& k, std::ptrdiff_t i, double sx, double 
   }
 }
 
-// Pair (a, b) from the two disks' lines: the force on a (px, py), the tangential force ft and the
-// tangential spring (updated in `spring`; 0 when apart); returns the contact state (0 apart, 1
+// Pair (a, b) from the two disks' lines: the force on a (px, py), the tangential force ft and,
+// where update_history, the tangential spring *xi (0 when apart); returns the contact state (0 apart, 1
 // contact, 2 at the Coulomb limit). The one evaluation of a pair's force: the thread owning a
 // disk of a pair that spans two threads' ranges evaluates it from copies of the same bits, so
 // both get the same force.
-inline std::uint8_t contact(const ForcePass& k, const Box& box, const BodyCache& bi, const BodyCache& bj, double& spring,
-                            double& px, double& py, double& ft) {
+inline std::uint8_t contact(const ForcePass& k, const Box& box, const BodyCache& bi, const BodyCache& bj, double* xi,
+                            bool update_history, double& px, double& py, double& ft) {
   const PairGeometry g = minimum_image(box, bi.x, bi.y, bj.x, bj.y);
   const double r2 = g.dx * g.dx + g.dy * g.dy;
   const double rs = bi.radius + bj.radius;
   if (r2 >= rs * rs) {
-    spring = 0.0;
+    if (update_history) *xi = 0.0;  // (no load of the spring for a pair apart: it may miss the cache)
     px = 0.0;
     py = 0.0;
     ft = 0.0;
@@ -361,7 +361,9 @@ inline std::uint8_t contact(const ForcePass& k, const Box& box, const BodyCache&
   }
   const double fn = k.normal.force(overlap, vn, meff);
   bool sliding = false;
+  double spring = *xi;
   ft = k.tangential.force(spring, vt, meff, fn, k.dt, sliding);
+  if (update_history) *xi = spring;
   px = fn * nx - ft * ny;
   py = fn * ny + ft * nx;
   return sliding ? 2 : 1;
@@ -403,9 +405,8 @@ void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, const BodyCach
   const bool update_history = k.update_history;
   for (Incoming& e : in) {
     const std::uint32_t j = e.j;
-    double spring = e.xi, px, py, ft;
-    const std::uint8_t s = contact(k, box, src[e.src], k.body[j], spring, px, py, ft);
-    if (update_history) e.xi = spring;
+    double px, py, ft;
+    const std::uint8_t s = contact(k, box, src[e.src], k.body[j], &e.xi, update_history, px, py, ft);
     if (s == 0) continue;
     k.fx[j] -= px;
     k.fy[j] -= py;
@@ -470,9 +471,8 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
         const BodyCache& bj = (kGhosts && !mine) ? gh.read[*slot++] : body[j];
         // (skipping the stores where the pair was apart already, to keep its lines clean, ran at
         // 0.9x the speed at N = 8000)
-        double spring = xi[q], px, py, ft;
-        const std::uint8_t s = contact(k, box, bi, bj, spring, px, py, ft);
-        if (update_history) xi[q] = spring;
+        double px, py, ft;
+        const std::uint8_t s = contact(k, box, bi, bj, xi + q, update_history, px, py, ft);
         state[q] = s;
         if (record) {
           pfx[q] = px;

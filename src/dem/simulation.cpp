@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -651,11 +652,38 @@ void Simulation::split_ranges() {
     if (owner[pairs_.first[q]] != owner[j]) ++work[j + 1];
   }
   for (std::ptrdiff_t i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += work[static_cast<std::size_t>(i)] + (rows[i + 1] - rows[i]);
+  // shares in proportion to the threads' measured rates (run_segment), where known
+  std::vector<double> share(static_cast<std::size_t>(team), 1.0);
+  if (thread_rate_.size() == share.size()) share = thread_rate_;
+  double sum = 0.0;
+  for (const double r : share) sum += r;
   splits_.assign(static_cast<std::size_t>(team) + 1, n);
   splits_[0] = 0;
+  double below = 0.0;
   for (int t = 1; t < team; ++t) {
-    const std::uint64_t target = work.back() * static_cast<std::uint64_t>(t) / static_cast<std::uint64_t>(team);
+    below += share[static_cast<std::size_t>(t) - 1];
+    const auto target = static_cast<std::uint64_t>(static_cast<double>(work.back()) * below / sum);
     splits_[static_cast<std::size_t>(t)] = std::lower_bound(work.begin(), work.end() - 1, target) - work.begin();
+  }
+}
+
+void Simulation::update_thread_rates(const std::vector<double>& work, const std::vector<double>& seconds) {
+  // The pairs a thread evaluated per second of its passes (without the barrier's wait), smoothed
+  // over segments and kept within a factor 2 of the mean: the next splits give each thread work in
+  // proportion (the cost of a pair evaluated twice, of reading the boundary lines, of a core shared
+  // with another job). Any split gives the same bits.
+  const std::size_t team = work.size();
+  std::vector<double> rate(team, 0.0);
+  double mean = 0.0;
+  for (std::size_t t = 0; t < team; ++t) {
+    if (!(seconds[t] > 0.0) || !(work[t] > 0.0)) return;
+    rate[t] = work[t] / seconds[t];
+    mean += rate[t] / static_cast<double>(team);
+  }
+  if (thread_rate_.size() != team) thread_rate_.assign(team, mean);
+  for (std::size_t t = 0; t < team; ++t) {
+    const double r = std::clamp(rate[t], 0.5 * mean, 2.0 * mean);
+    thread_rate_[t] = 0.5 * (thread_rate_[t] + r);
   }
 }
 
@@ -836,6 +864,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
   std::vector<StepFlag> flags(static_cast<std::size_t>(nt));
   std::vector<std::uint32_t> published(static_cast<std::size_t>(nt) + 1, 0);  // published lines per thread, then offsets
+  std::vector<double> work(static_cast<std::size_t>(nt), 0.0), seconds(static_cast<std::size_t>(nt), 0.0);
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
   const char fork = 0, barrier = 0;  // (ThreadSanitizer's view of the team: team_sync.hpp)
@@ -892,6 +921,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     ForcePass pass = k;
     pass.body_state = true;
     Drift d{box_, dt, 0.5 * dt, flow, y_ref, 0.0};
+    std::chrono::steady_clock::duration busy{};  // in the passes (for the next splits)
     double affine = affine_since_build_;
     std::uint64_t steps = 0;
     double reduced = 0.0;
@@ -902,9 +932,11 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       double mine = 0.0;
       if (team > 1) {
         const std::size_t now = steps & 1u;
+        const auto t0 = std::chrono::steady_clock::now();
         incoming_pass(pass, in, ghosts_[now].data());
         mine = force_pass<true>(pass, lo, hi, last ? nullptr : &d,
                                 Ghosts{ghosts_[now].data(), slots.data(), ghosts_[now ^ 1u].data()});
+        busy += std::chrono::steady_clock::now() - t0;
       } else {
         mine = force_pass<false>(pass, lo, hi, last ? nullptr : &d, Ghosts{});
       }
@@ -923,6 +955,8 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       k.vy[i] = b.vy;
       k.om[i] = b.omega;
     }
+    work[static_cast<std::size_t>(t)] = static_cast<double>(rows[hi] - rows[lo] + in.size()) * static_cast<double>(steps);
+    seconds[static_cast<std::size_t>(t)] = std::chrono::duration<double>(busy).count();
     if (t == 0) {
       done = steps;
       max2 = reduced;
@@ -931,6 +965,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     detail::team_leave(&fork);
   }  // omp parallel
   detail::team_join(&fork);
+  if (nt > 1 && done >= 8) update_thread_rates(work, seconds);
   // the clock, in the order step() advances it
   const bool drifted = done < left;
   for (std::uint64_t s = 0; s < done; ++s) {

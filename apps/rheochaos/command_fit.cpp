@@ -1,8 +1,7 @@
-// rheochaos fit flowcurve FILE…: a(φ) per file with b, c shared, the a(φ) power law for three or
-// more packings, the model's units; fit.json, residuals.csv and model.toml with --output.
-// rheochaos fit gamma FILE: Γ from a time series of the response to a stress step, or from the
-// statistics of a stress-controlled run (--from statistics).
-#include <fstream>
+// rheochaos fit flowcurve FILE…: a(φ) per file (or per packing of LAMMPS logs) with b, c shared,
+// the a(φ) power law for three or more packings, the model's units; fit.json, residuals.csv and
+// model.toml with --output. rheochaos fit gamma FILE: Γ from a time series (or LAMMPS log) of the
+// response to a stress step, or from the statistics of a stress-controlled run (--from statistics).
 #include <iostream>
 
 #include "commands.hpp"
@@ -10,6 +9,7 @@
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/options/fit_options.hpp"
 #include "rheochaos/recording/fit_files.hpp"
+#include "rheochaos/recording/flow_curve_fit_directory.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
 #include "rheochaos/reports/run_text.hpp"
 
@@ -42,36 +42,28 @@ int run_gamma(const FitGammaOptions& o) {
   const auto& r = o.request;
   if (r.from_statistics()) {
     const auto experiment = r.statistics_experiment();
-    const auto data = recording::read_rate_series(r.file, r.t_step);
+    const auto data = recording::read_rate_series(r.file, r.t_step, r.data_format());
     const auto result = fit::fit_gamma_statistics(data, experiment, r.statistics_settings());
     return report_gamma(o, result, reports::to_json(result, data));
   }
   const auto experiment = r.experiment();
-  const auto data = recording::read_step_response(r.file, r.t_step);
+  const auto data = recording::read_step_response(r.file, r.t_step, r.data_format());
   const auto result = fit::fit_gamma_step(data, experiment, r.step_settings());
   return report_gamma(o, result, reports::to_json(result, data));
 }
 
 int run(const FitFlowCurveOptions& o) {
   const auto& r = o.request;
-  std::vector<fit::FlowCurveData> data;
+  std::vector<recording::FlowCurveInput> inputs;
   for (std::size_t k = 0; k < r.files.size(); ++k) {
-    const auto how = r.reading(k);
-    std::size_t dropped = 0;
-    data.push_back(recording::read_flow_curve_data(r.files[k], how, &dropped));
+    inputs.push_back(recording::read_flow_curve_input(r.files[k], r.reading(k)));
+    const auto dropped = inputs.back().dropped;
     if (dropped > 0) std::cerr << "rheochaos: warning: " << r.files[k] << ": dropped " << dropped << " point(s) whose error is nan\n";
   }
+  const auto data = recording::assemble_flow_curves(std::move(inputs));
   const fit::FlowCurveStudy s = fit::study_flow_curves(data, r.study());
   const auto j = reports::to_json(s.flow, s.law_or_null(), s.units);
-  if (!o.common.output_dir.empty()) {
-    const auto dir = prepare_output_dir(o.common.output_dir);
-    write_json_file(dir / "fit.json", j);
-    recording::write_residuals(dir / "residuals.csv", data, s.flow);
-    if (s.units && (s.law || data.size() == 1)) {
-      std::ofstream(dir / "model.toml") << fit::model_file_text(s.flow, s.law_or_null(), *s.units,
-                                                                 {"rheochaos fit flowcurve: read with --config FILE"});
-    }
-  }
+  if (!o.common.output_dir.empty()) recording::write_flow_curve_fit_directory(o.common.output_dir, j.dump(2), data, s);
   print_result(o.common, j, fit::report_text(s.flow, s.law_or_null(), s.units));
   if (!s.flow.valid_model()) {
     std::cerr << "rheochaos: error: " << (s.flow.converged ? "c ran to its bound 0: no valid model" : "the fit did not converge: " + s.flow.why)
@@ -87,14 +79,14 @@ void register_fit(CLI::App& app, Registry& registry) {
   auto* fit = app.add_subcommand("fit", "Fit the model to data: flow-curve coefficients a(phi), b, c");
   fit->require_subcommand(1);
   auto o = std::make_shared<FitFlowCurveOptions>();
-  auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs");
+  auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs or LAMMPS logs");
   options::add_common_options(o->table, o->common);
   options::add_flow_curve_fit_options(o->table, o->request);
   add_options(*sub, o->table);
   registry.push_back({sub, &o->table, [o] { return run(*o); }});
 
   auto g = std::make_shared<FitGammaOptions>();
-  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv)");
+  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv, LAMMPS log)");
   options::add_common_options(g->table, g->common);
   options::add_gamma_fit_options(g->table, g->request);
   add_options(*gamma, g->table);

@@ -962,10 +962,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       constant.resize(published.back());
       for (std::uint32_t s = 0; s < published.back(); ++s) {  // the other threads' disks' constant parts
         if (slot_disk[s] != BodyCache::kNoGhost && (s < base || s >= published[static_cast<std::size_t>(t) + 1])) {
-          const BodyCache& b = body[slot_disk[s]];  // (fields no pass writes; the others' passes may have begun)
-          constant[s].radius = b.radius;
-          constant[s].mass = b.mass;
-          constant[s].group = b.group;
+          constant[s] = body[slot_disk[s]];
         }
       }
       for (Incoming& e : in) e.src = body[e.src].ghost;  // (a field no pass writes)

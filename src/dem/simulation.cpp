@@ -400,15 +400,14 @@ std::vector<Incoming> incoming_pairs(const ForcePass& k, std::ptrdiff_t lo, std:
 
 // The incoming pairs' forces added to their second disks' sums, in pair order: before the pass
 // over the range, so that every disk's sum runs over its pairs in increasing pair order, as on
-// one thread (the sums start from zero). src(e.src) gives the first disk's line.
-template <class Source>
-void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, Source src) {
+// one thread (the sums start from zero). `src` holds the first disks' lines.
+void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, const BodyCache* src) {
   const Box box = k.box;
   const bool update_history = k.update_history;
   for (Incoming& e : in) {
     const std::uint32_t j = e.j;
     double px, py, ft;
-    const std::uint8_t s = contact(k, box, src(e.src), k.body[j], &e.xi, update_history, px, py, ft);
+    const std::uint8_t s = contact(k, box, src[e.src], k.body[j], &e.xi, update_history, px, py, ft);
     if (s == 0) continue;
     k.fx[j] -= px;
     k.fy[j] -= py;
@@ -416,37 +415,15 @@ void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, Source src) {
   }
 }
 
-// A boundary disk's published state: what a step changes (x, y, vx, vy, ω: 40 bytes, 1.6 disks per
-// cache line instead of one line each), in slot order; the rest of its line (radius, mass,
-// group) is copied by the reading threads once per segment.
-constexpr std::size_t kGhostDoubles = 5;
-
-inline void publish_state(double* to, const BodyCache& b) {
-  to[0] = b.x;
-  to[1] = b.y;
-  to[2] = b.vx;
-  to[3] = b.vy;
-  to[4] = b.omega;
-}
-
-inline void read_state(BodyCache& b, const double* from) {
-  b.x = from[0];
-  b.y = from[1];
-  b.vx = from[2];
-  b.vy = from[3];
-  b.omega = from[4];
-}
-
-// Where a pass reads other threads' disks inside run(n): `read` holds the states published at the
-// last step and `constant` the rest of their lines (by slot), `slots` the slot of each outgoing
-// pair's second disk in the thread's pair order; the pass publishes its own boundary disks
-// (BodyCache::ghost) into `publish` after their drift (two buffers alternate: a thread writes
-// one while the others still read the other).
+// Where a pass reads the lines of other threads' disks inside run(n): `read` holds the copies
+// published at the last step, `slots` the slot of each outgoing pair's second disk in the
+// thread's pair order, and the pass publishes its own boundary disks' lines (BodyCache::ghost)
+// into `publish` after their drift (two buffers alternate: a thread writes one while the others
+// still read the other).
 struct Ghosts {
-  const double* read = nullptr;
-  const BodyCache* constant = nullptr;
+  const BodyCache* read = nullptr;
   const std::uint32_t* slots = nullptr;
-  double* publish = nullptr;
+  BodyCache* publish = nullptr;
 };
 
 // Particles [lo, hi) in blocks of 32: the pairs (i, j > i) of the block's particles in pair
@@ -481,7 +458,6 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
   const bool record = k.record;
   const auto end = static_cast<std::uint32_t>(hi);
   const std::uint32_t* slot = gh.slots;
-  BodyCache other = body[lo];  // (the line of another thread's disk, assembled)
   double max2 = 0.0;
   constexpr std::ptrdiff_t block = 32;
   for (std::ptrdiff_t b0 = lo; b0 < hi; b0 += block) {
@@ -493,14 +469,7 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
       for (std::uint32_t q = rows[i]; q < q1; ++q) {
         const std::uint32_t j = second[q];
         const bool mine = j < end;
-        const BodyCache* pj = body + j;
-        if (kGhosts && !mine) {
-          const std::uint32_t g = *slot++;
-          other = gh.constant[g];
-          read_state(other, gh.read + kGhostDoubles * g);
-          pj = &other;
-        }
-        const BodyCache& bj = *pj;
+        const BodyCache& bj = (kGhosts && !mine) ? gh.read[*slot++] : body[j];
         // (skipping the stores where the pair was apart already, to keep its lines clean, ran at
         // 0.9x the speed at N = 8000)
         double px, py, ft;
@@ -529,7 +498,7 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
       finish_kick(k, i, fx[i], fy[i], tq[i]);
       if (drift != nullptr) {
         max2 = std::max(max2, kick_drift<true>(k, *drift, i));
-        if (kGhosts && body[i].ghost != BodyCache::kNoGhost) publish_state(gh.publish + kGhostDoubles * body[i].ghost, body[i]);
+        if (kGhosts && body[i].ghost != BodyCache::kNoGhost) gh.publish[body[i].ghost] = body[i];
       }
     }
   }
@@ -615,12 +584,6 @@ ThreadSlice thread_slice(const std::uint32_t* rows, std::ptrdiff_t n, const std:
     s.hi = split_at(rows, n, s.thread + 1, s.team);
   }
   return s;
-}
-
-// The first cache-line boundary in a buffer allocated with 8 doubles to spare.
-double* line_aligned(double* p) {
-  const auto a = reinterpret_cast<std::uintptr_t>(p);
-  return p + ((64 - a % 64) % 64) / sizeof(double);
 }
 
 // The Lees–Edwards shift one step later.
@@ -758,8 +721,7 @@ void Simulation::evaluate_forces(bool update_history, bool kick) {
     zero_sums(k, lo, hi);
     if (team > 1) {
       std::vector<Incoming> in = incoming_pairs(k, lo, hi);
-      const BodyCache* body = k.body;
-      incoming_pass(k, in, [body](std::uint32_t i) -> const BodyCache& { return body[i]; });
+      incoming_pass(k, in, k.body);
       detail::team_release(&barrier);
 #pragma omp barrier
       detail::team_acquire(&barrier);
@@ -901,8 +863,7 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
   const double skin = settings_.skin;
   const std::uint64_t first_step = steps_ + 1;  // the step number of the segment's first pass
   std::vector<StepFlag> flags(static_cast<std::size_t>(nt));
-  std::vector<std::uint32_t> published(static_cast<std::size_t>(nt) + 1, 0);  // published disks per thread, then slot offsets
-  std::vector<std::uint32_t> slot_disk;  // the disk published in each slot
+  std::vector<std::uint32_t> published(static_cast<std::size_t>(nt) + 1, 0);  // published lines per thread, then offsets
   std::vector<double> work(static_cast<std::size_t>(nt), 0.0), seconds(static_cast<std::size_t>(nt), 0.0);
   std::uint64_t done = 0;
   double shift = box_.shift, max2 = 0.0;
@@ -919,8 +880,6 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
     // slots in the buffers of published lines.
     std::vector<Incoming> in;
     std::vector<std::uint32_t> pub, slots;
-    std::vector<BodyCache> constant;
-    double* ghost[2] = {nullptr, nullptr};
     if (team > 1) {
       in = incoming_pairs(k, lo, hi);  // (the springs copied before any thread updates them)
       const std::uint32_t q_lo = rows[lo];
@@ -935,36 +894,23 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       detail::team_release(&barrier);
 #pragma omp barrier
       detail::team_acquire(&barrier);
-      if (t == 0) {  // each thread's slots start on a cache line (8 slots: 5 lines)
-        for (int u = 0; u < team; ++u) {
-          const std::uint32_t count = (published[static_cast<std::size_t>(u) + 1] + 7u) / 8u * 8u;
-          published[static_cast<std::size_t>(u) + 1] = published[static_cast<std::size_t>(u)] + count;
-        }
+      if (t == 0) {
+        for (int u = 0; u < team; ++u) published[static_cast<std::size_t>(u) + 1] += published[static_cast<std::size_t>(u)];
         for (auto& g : ghosts_) {
-          if (g.size() < kGhostDoubles * published.back() + 8) g.resize(kGhostDoubles * published.back() + 8);
+          if (g.size() < published.back()) g.resize(published.back());
         }
-        slot_disk.assign(published.back(), BodyCache::kNoGhost);
       }
       detail::team_release(&barrier);
 #pragma omp barrier
       detail::team_acquire(&barrier);
-      for (int b = 0; b < 2; ++b) ghost[b] = line_aligned(ghosts_[static_cast<std::size_t>(b)].data());
       const std::uint32_t base = published[static_cast<std::size_t>(t)];
       for (std::size_t s = 0; s < pub.size(); ++s) {
-        const auto slot = base + static_cast<std::uint32_t>(s);
-        body[pub[s]].ghost = slot;
-        slot_disk[slot] = pub[s];
-        publish_state(ghost[0] + kGhostDoubles * slot, body[pub[s]]);
+        body[pub[s]].ghost = base + static_cast<std::uint32_t>(s);
+        ghosts_[0][base + s] = body[pub[s]];
       }
       detail::team_release(&barrier);
 #pragma omp barrier
       detail::team_acquire(&barrier);
-      constant.resize(published.back());
-      for (std::uint32_t s = 0; s < published.back(); ++s) {  // the other threads' disks' constant parts
-        if (slot_disk[s] != BodyCache::kNoGhost && (s < base || s >= published[static_cast<std::size_t>(t) + 1])) {
-          constant[s] = body[slot_disk[s]];
-        }
-      }
       for (Incoming& e : in) e.src = body[e.src].ghost;  // (a field no pass writes)
       for (std::ptrdiff_t i = lo; i < hi; ++i) {  // the outgoing pairs' second disks, in pair order
         for (std::uint32_t q = rows[i]; q < rows[i + 1]; ++q) {
@@ -987,14 +933,9 @@ std::uint64_t Simulation::run_segment(std::uint64_t left) {
       if (team > 1) {
         const std::size_t now = steps & 1u;
         const auto t0 = std::chrono::steady_clock::now();
-        const double* read = ghost[now];
-        const BodyCache* fixed = constant.data();
-        incoming_pass(pass, in, [read, fixed](std::uint32_t g) {
-          BodyCache b = fixed[g];
-          read_state(b, read + kGhostDoubles * g);
-          return b;
-        });
-        mine = force_pass<true>(pass, lo, hi, last ? nullptr : &d, Ghosts{read, fixed, slots.data(), ghost[now ^ 1u]});
+        incoming_pass(pass, in, ghosts_[now].data());
+        mine = force_pass<true>(pass, lo, hi, last ? nullptr : &d,
+                                Ghosts{ghosts_[now].data(), slots.data(), ghosts_[now ^ 1u].data()});
         busy += std::chrono::steady_clock::now() - t0;
       } else {
         mine = force_pass<false>(pass, lo, hi, last ? nullptr : &d, Ghosts{});

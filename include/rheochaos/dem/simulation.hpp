@@ -181,7 +181,7 @@ class Simulation {
   std::vector<double> thread_rate_;     // pairs per second of each thread's passes, smoothed (empty: not measured)
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
-  std::array<std::vector<double>, 2> ghosts_;  // run(n) on several threads: the boundary disks' published states
+  std::array<std::vector<BodyCache>, 2> ghosts_;  // run(n) on several threads: the boundary disks' lines, published
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

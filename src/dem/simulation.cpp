@@ -17,6 +17,9 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#if defined(__SSE2__) && !defined(__SANITIZE_THREAD__)
+#include <immintrin.h>
+#endif
 
 namespace rheochaos::dem {
 namespace {
@@ -415,6 +418,30 @@ void incoming_pass(const ForcePass& k, std::vector<Incoming>& in, const BodyCach
   }
 }
 
+// A boundary disk's line into the buffer the other threads read at the next step: on x86 with
+// non-temporal stores, which write the line without first taking it from the core that read it
+// last (in the minutes when a line takes ~300 ns to go between the two vCPUs and back, two
+// threads at N = 2000 ran 4 % faster: 1.61–1.63× one thread instead of 1.54–1.56×); the barrier
+// orders them (fence_published). Plain stores under ThreadSanitizer, which does not see the
+// intrinsics'.
+inline void publish_line(BodyCache* to, const BodyCache& from) {
+#if defined(__SSE2__) && !defined(__SANITIZE_THREAD__)
+  static_assert(sizeof(BodyCache) == 64);
+  const auto* s = reinterpret_cast<const double*>(&from);
+  auto* d = reinterpret_cast<double*>(to);
+  for (int w = 0; w < 8; w += 2) _mm_stream_pd(d + w, _mm_loadu_pd(s + w));
+#else
+  *to = from;
+#endif
+}
+
+// Makes the non-temporal stores of publish_line visible before the barrier's release.
+inline void fence_published() {
+#if defined(__SSE2__) && !defined(__SANITIZE_THREAD__)
+  _mm_sfence();
+#endif
+}
+
 // Where a pass reads the lines of other threads' disks inside run(n): `read` holds the copies
 // published at the last step, `slots` the slot of each outgoing pair's second disk in the
 // thread's pair order, and the pass publishes its own boundary disks' lines (BodyCache::ghost)
@@ -498,7 +525,7 @@ double force_pass(const ForcePass k, std::ptrdiff_t lo, std::ptrdiff_t hi, const
       finish_kick(k, i, fx[i], fy[i], tq[i]);
       if (drift != nullptr) {
         max2 = std::max(max2, kick_drift<true>(k, *drift, i));
-        if (kGhosts && body[i].ghost != BodyCache::kNoGhost) gh.publish[body[i].ghost] = body[i];
+        if (kGhosts && body[i].ghost != BodyCache::kNoGhost) publish_line(gh.publish + body[i].ghost, body[i]);
       }
     }
   }
@@ -613,6 +640,7 @@ inline void spin_pause() {
 double arrive_and_max(StepFlag* flags, int team, int t, std::uint64_t count, double mine) {
   const std::size_t slot = count & 1u;
   flags[t].value[slot] = mine;
+  fence_published();
   flags[t].arrived.store(count, std::memory_order_release);
   double m = mine;
   for (int u = 0; u < team; ++u) {
@@ -668,23 +696,26 @@ void Simulation::split_ranges() {
 }
 
 void Simulation::update_thread_rates(const std::vector<double>& work, const std::vector<double>& seconds) {
-  // The pairs a thread evaluated per second of its passes (without the barrier's wait), smoothed
-  // over segments and kept within a factor 2 of the mean: the next splits give each thread work in
-  // proportion (the cost of a pair evaluated twice, of reading the boundary lines, of a core shared
-  // with another job). Any split gives the same bits.
-  const std::size_t team = work.size();
-  std::vector<double> rate(team, 0.0);
+  // Feedback on the threads' busy times (their passes, without the barrier's wait): a thread that
+  // was busy longer than the mean gets a smaller share of the work model's units at the next
+  // split, by half the measured ratio per segment and at most 20 % at once; so the split
+  // converges to equal times whatever the model misses (the cost of a pair evaluated twice, of
+  // reading the boundary lines, a core shared with another job). Any split gives the same bits.
+  (void)work;
+  const std::size_t team = seconds.size();
   double mean = 0.0;
-  for (std::size_t t = 0; t < team; ++t) {
-    if (!(seconds[t] > 0.0) || !(work[t] > 0.0)) return;
-    rate[t] = work[t] / seconds[t];
-    mean += rate[t] / static_cast<double>(team);
+  for (const double t : seconds) {
+    if (!(t > 0.0)) return;
+    mean += t / static_cast<double>(team);
   }
-  if (thread_rate_.size() != team) thread_rate_.assign(team, mean);
+  if (thread_rate_.size() != team) thread_rate_.assign(team, 1.0);
+  double sum = 0.0;
   for (std::size_t t = 0; t < team; ++t) {
-    const double r = std::clamp(rate[t], 0.5 * mean, 2.0 * mean);
-    thread_rate_[t] = 0.5 * (thread_rate_[t] + r);
+    const double f = std::clamp(1.0 + 0.5 * (mean / seconds[t] - 1.0), 0.8, 1.25);
+    thread_rate_[t] *= f;
+    sum += thread_rate_[t];
   }
+  for (double& r : thread_rate_) r = std::clamp(r * static_cast<double>(team) / sum, 0.25, 4.0);
 }
 
 int Simulation::team_size() const {

@@ -5,13 +5,14 @@
 // pass over the particles in blocks that evaluates the pairs (i, j > i) of a block, adding each
 // pair's force to both disks' sums (each disk's sum runs over its pairs in increasing pair
 // order), and then gives each complete disk its second half-kick (threads own contiguous ranges
-// of particles; the disks with a pair another thread evaluated are summed from stored pair
-// forces after one barrier). run(n) (without a wall drive) keeps one team of threads between
-// rebuilds and fuses the next step's kick and drift into the pass (one sweep per step, two
-// barriers, the disks' state in the one-line-per-disk BodyCache); it gives the same result as
-// n × step() bit for bit. The per-pair forces (PairList::fx, fy, ft) are those of the last
-// evaluation whenever the simulation is observed (after step(), run(), compute_forces()); inside
-// run() they are stored on its last step only. Results are bit-identical for any number of
+// of particles, split at equal measured work; a pair spanning two ranges is evaluated by both
+// threads from the same bits, each adding to its own disk only). run(n) (without a wall drive)
+// keeps one team of threads between rebuilds and fuses the next step's kick and drift into the
+// pass (one sweep and one barrier per step, the disks' state in the one-line-per-disk
+// BodyCache, the boundary disks' lines published into alternating buffers); it gives the same
+// result as n × step() bit for bit. The per-pair forces (PairList::fx, fy, ft) are those of the
+// last evaluation whenever the simulation is observed (after step(), run(), compute_forces());
+// inside run() they are stored on its last step only. Results are bit-identical for any number of
 // threads and a restored snapshot continues bit-for-bit. The particles are re-sorted in cell
 // order every sort_every steps.
 #include <array>

@@ -696,26 +696,23 @@ void Simulation::split_ranges() {
 }
 
 void Simulation::update_thread_rates(const std::vector<double>& work, const std::vector<double>& seconds) {
-  // Feedback on the threads' busy times (their passes, without the barrier's wait): a thread that
-  // was busy longer than the mean gets a smaller share of the work model's units at the next
-  // split, by half the measured ratio per segment and at most 20 % at once; so the split
-  // converges to equal times whatever the model misses (the cost of a pair evaluated twice, of
-  // reading the boundary lines, a core shared with another job). Any split gives the same bits.
-  (void)work;
-  const std::size_t team = seconds.size();
+  // The pairs a thread evaluated per second of its passes (without the barrier's wait), smoothed
+  // over segments and kept within a factor 2 of the mean: the next splits give each thread work in
+  // proportion (the cost of a pair evaluated twice, of reading the boundary lines, of a core shared
+  // with another job). Any split gives the same bits.
+  const std::size_t team = work.size();
+  std::vector<double> rate(team, 0.0);
   double mean = 0.0;
-  for (const double t : seconds) {
-    if (!(t > 0.0)) return;
-    mean += t / static_cast<double>(team);
-  }
-  if (thread_rate_.size() != team) thread_rate_.assign(team, 1.0);
-  double sum = 0.0;
   for (std::size_t t = 0; t < team; ++t) {
-    const double f = std::clamp(1.0 + 0.5 * (mean / seconds[t] - 1.0), 0.8, 1.25);
-    thread_rate_[t] *= f;
-    sum += thread_rate_[t];
+    if (!(seconds[t] > 0.0) || !(work[t] > 0.0)) return;
+    rate[t] = work[t] / seconds[t];
+    mean += rate[t] / static_cast<double>(team);
   }
-  for (double& r : thread_rate_) r = std::clamp(r * static_cast<double>(team) / sum, 0.25, 4.0);
+  if (thread_rate_.size() != team) thread_rate_.assign(team, mean);
+  for (std::size_t t = 0; t < team; ++t) {
+    const double r = std::clamp(rate[t], 0.5 * mean, 2.0 * mean);
+    thread_rate_[t] = 0.5 * (thread_rate_[t] + r);
+  }
 }
 
 int Simulation::team_size() const {

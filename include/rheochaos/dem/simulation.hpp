@@ -179,7 +179,7 @@ class Simulation {
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
   std::vector<std::ptrdiff_t> splits_;  // thread t owns the particles splits_[t] … splits_[t + 1] (empty: one thread)
-  std::vector<double> thread_rate_;     // each thread's share of the work at the next split, relative (empty: equal)
+  std::vector<double> thread_rate_;     // pairs per second of each thread's passes, smoothed (empty: not measured)
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
   std::array<std::vector<BodyCache>, 2> ghosts_;  // run(n) on several threads: the boundary disks' lines, published

@@ -5,13 +5,14 @@
 // pass over the particles in blocks that evaluates the pairs (i, j > i) of a block, adding each
 // pair's force to both disks' sums (each disk's sum runs over its pairs in increasing pair
 // order), and then gives each complete disk its second half-kick (threads own contiguous ranges
-// of particles; the disks with a pair another thread evaluated are summed from stored pair
-// forces after one barrier). run(n) (without a wall drive) keeps one team of threads between
-// rebuilds and fuses the next step's kick and drift into the pass (one sweep per step, two
-// barriers, the disks' state in the one-line-per-disk BodyCache); it gives the same result as
-// n × step() bit for bit. The per-pair forces (PairList::fx, fy, ft) are those of the last
-// evaluation whenever the simulation is observed (after step(), run(), compute_forces()); inside
-// run() they are stored on its last step only. Results are bit-identical for any number of
+// of particles, split at equal measured work; a pair spanning two ranges is evaluated by both
+// threads from the same bits, each adding to its own disk only). run(n) (without a wall drive)
+// keeps one team of threads between rebuilds and fuses the next step's kick and drift into the
+// pass (one sweep and one barrier per step, the disks' state in the one-line-per-disk
+// BodyCache, the boundary disks' lines published into alternating buffers); it gives the same
+// result as n × step() bit for bit. The per-pair forces (PairList::fx, fy, ft) are those of the
+// last evaluation whenever the simulation is observed (after step(), run(), compute_forces());
+// inside run() they are stored on its last step only. Results are bit-identical for any number of
 // threads and a restored snapshot continues bit-for-bit. The particles are re-sorted in cell
 // order every sort_every steps.
 #include <array>
@@ -83,12 +84,13 @@ struct Snapshot {
 // The contact loop's per-disk data, one cache line per disk (a pair reads two lines instead of
 // eight arrays): a copy of Particles kept current by the simulation, and inside run(n) the
 // disks' positions and velocities themselves (Particles updated at each rebuild) (internal).
-// `waits`: the disk has a pair evaluated by an earlier thread; its force is summed after the
-// barrier from the stored pair forces (the others' are accumulated in the pass).
+// `ghost`: inside run(n) on several threads, the slot where the disk's line is published for the
+// other threads after each drift (kNoGhost: no other thread reads it).
 struct alignas(64) BodyCache {
+  static constexpr std::uint32_t kNoGhost = 0xffffffffu;
   double x, y, vx, vy, omega, radius, mass;
   Group group;
-  std::uint8_t waits = 0;
+  std::uint32_t ghost = kNoGhost;
 };
 
 class Simulation {
@@ -154,6 +156,8 @@ class Simulation {
   std::uint64_t run_segment(std::uint64_t left);
   void set_wall_geometry_from_state();
   void index_rows();
+  void split_ranges();  // splits_ for the team (after index_rows)
+  void update_thread_rates(const std::vector<double>& work, const std::vector<double>& seconds);
   void refresh_bodies();
 
   Particles p_;
@@ -174,10 +178,11 @@ class Simulation {
   double wall_force_ = 0.0;  // Σ f_x on wall particles at the last evaluation
   std::uint64_t sorts_ = 0;
   std::vector<std::uint32_t> rows_;  // pairs with first == i: rows_[i] … rows_[i + 1]
-  std::vector<std::vector<std::ptrdiff_t>> waiting_;  // per thread: particles summed after the barrier
+  std::vector<std::ptrdiff_t> splits_;  // thread t owns the particles splits_[t] … splits_[t + 1] (empty: one thread)
+  std::vector<double> thread_rate_;     // pairs per second of each thread's passes, smoothed (empty: not measured)
   std::vector<BodyCache> bodies_;  // positions, velocities, radius, mass, group as of the last drift
   bool bodies_valid_ = false;      // false: p_ changed since (refreshed before the next pass)
-  bool waits_marked_ = false;      // some bodies_[i].waits may be set (by a pass on several threads)
+  std::array<std::vector<BodyCache>, 2> ghosts_;  // run(n) on several threads: the boundary disks' lines, published
 };
 
 // Smallest binary contact time of the disks in `p` under `c` (closed form, δ = 0 convention),

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Round trips of `fit gamma --from statistics` over data seeds (issue 10, Γ fit): pulls.
 
-    PYTHONPATH=build/python scripts/gamma_statistics_round_trips.py CASE [SEEDS] [--workers W] [--csv FILE]
+    PYTHONPATH=build/python scripts/gamma_statistics_round_trips.py CASE [SEEDS] [--workers W] [--frequency F] [--blocks B]
+        [--independent] [--csv FILE]
 
 The model's own runs at Γ = 10⁻³ (walls, L = 10, default rounded brake), data from perturbation
 seeds 2, 3, … and the fits' runs from seed 1, scan [5·10⁻⁴, 2·10⁻³] × 5:
@@ -36,14 +37,15 @@ FIELDS = ["seed", "fit_seed", "gamma", "gamma_err", "pull", "chi2_dof", "converg
           "statistics", "cpu_s"]
 
 
-def round_trip(case, seed, fit_seed):
+def round_trip(case, seed, fit_seed, frequency="peak", blocks=8, correlated=True):
     kw, transient, duration, _ = CASES[case]
     start = time.process_time()
     run = rheochaos.integrate(seed=seed, gamma=1e-3, t_end=transient + duration, output_interval=0.1, **kw)
     t, gdot = np.array(run["series"]["t"]), np.array(run["series"]["mean_gdot"])
     try:
         fit = rheochaos.fit_gamma_statistics(t=t, gdot=gdot, t_start=transient - 0.05, transient=transient,
-                                             gamma_min=5e-4, gamma_max=2e-3, scan_points=5, seed=fit_seed, **kw)
+                                             gamma_min=5e-4, gamma_max=2e-3, scan_points=5, seed=fit_seed, frequency=frequency,
+                                             blocks=blocks, correlated=correlated, **kw)
     except rheochaos.FitError as e:
         fit = e.result
     pull = (fit["gamma"] - 1e-3) / fit["gamma_err"] if fit["gamma_err"] else float("nan")
@@ -68,6 +70,10 @@ def main():
     parser.add_argument("--fit-seed", type=int, default=1,
                         help="perturbation seed of the fit's model runs; 0: the data seed + 1000 (independent "
                              "realisations, so that a chaotic run's finite-time noise is not shared by all fits)")
+    parser.add_argument("--frequency", default="peak", choices=["peak", "centroid", "none"],
+                        help="the frequency statistic of the fits (default peak)")
+    parser.add_argument("--blocks", type=int, default=8, help="batch-means blocks of the mean and std (default 8)")
+    parser.add_argument("--independent", action="store_true", help="chi2 without the statistics' correlations")
     parser.add_argument("--csv", help="append each seed's fit here; seeds already in it are skipped")
     args = parser.parse_args()
     seeds = args.seeds or CASES[args.case][3]
@@ -83,7 +89,8 @@ def main():
         if fresh:
             writer.writeheader()
     with multiprocessing.Pool(args.workers) as pool:
-        for i, r in enumerate(pool.imap_unordered(_round_trip, [(args.case, s, args.fit_seed or s + 1000) for s in todo])):
+        for i, r in enumerate(pool.imap_unordered(_round_trip, [(args.case, s, args.fit_seed or s + 1000, args.frequency, args.blocks,
+                                                       not args.independent) for s in todo])):
             rows[r["seed"]] = r
             print(f"[{len(rows)}/{seeds}] seed {r['seed']}: Gamma = {r['gamma']:.6g} +- {r['gamma_err']:.2g}, "
                   f"chi2/dof {r['chi2_dof']:.3g}, smoothed {r['smoothed']}, {r['integrations']} runs; "

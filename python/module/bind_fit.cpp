@@ -161,7 +161,8 @@ void bind_fit(py::module_& m) {
       "_fit_gamma_statistics",
       [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
          std::optional<InputArray> t, std::optional<InputArray> gdot, double t_start, double transient,
-         double gamma_min, double gamma_max, int scan_points, bool use_frequency, const std::string& format) {
+         double gamma_min, double gamma_max, int scan_points, const std::string& frequency, std::size_t blocks, bool correlated,
+         const std::string& format) {
         fit::StressRunExperiment e;
         e.run = to_run(model, spec);
         e.transient = transient;
@@ -182,7 +183,9 @@ void bind_fit(py::module_& m) {
         settings.gamma_min = gamma_min;
         settings.gamma_max = gamma_max;
         settings.scan_points = scan_points;
-        settings.use_frequency = use_frequency;
+        settings.frequency = fit::frequency_statistic_from_name(frequency);
+        settings.statistics.blocks = blocks;
+        settings.correlated = correlated;
         std::optional<fit::GammaStatisticsFit> r;
         {
           py::gil_scoped_release release;
@@ -191,7 +194,7 @@ void bind_fit(py::module_& m) {
         return to_python(reports::to_json(*r, data));
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("t_start"),
-      py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("use_frequency"),
+      py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("frequency"), py::arg("blocks"), py::arg("correlated"),
       py::arg("format"));
 }
 

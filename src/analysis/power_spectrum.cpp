@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <complex>
+#include <limits>
 #include <numbers>
 
 #include "rheochaos/numerics/fft.hpp"
@@ -63,6 +64,15 @@ Spectrum power_spectrum(std::span<const double> x, double dt) {
   s.segments = 1;
   detail::fill_density(s, /*ends_on_nyquist=*/true);
   return s;
+}
+
+double spectral_centroid(const Spectrum& spectrum) {
+  double moment = 0.0, power = 0.0;
+  for (std::size_t j = 1; j < spectrum.density.size(); ++j) {
+    moment += spectrum.omega[j] * spectrum.density[j];
+    power += spectrum.density[j];
+  }
+  return power > 0.0 ? moment / power : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace rheochaos::analysis

@@ -37,14 +37,42 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
   const base::BlockAverage variance = base::block_average(squares, settings.blocks);
   s.std = std::sqrt(variance.mean);
   s.std_err = s.std > 0.0 ? variance.error / (2.0 * s.std) : 0.0;
+  const std::size_t length = n / settings.blocks;  // as base::block_average cuts them
+  for (std::size_t b = 0; b < settings.blocks; ++b) {
+    double sum = 0.0, squared = 0.0;
+    for (std::size_t i = b * length; i < (b + 1) * length; ++i) sum += x[i], squared += squares[i];
+    s.block_mean.push_back(sum / static_cast<double>(length));
+    const double v = squared / static_cast<double>(length);
+    s.block_std.push_back(s.std > 0.0 ? s.std + (v - variance.mean) / (2.0 * s.std) : 0.0);
+  }
 
   const SpectrumReport whole = analyse_spectrum(x, dt, settings.spectrum);
   s.sampling_warning = whole.sampling.warning;
-  if (whole.stationary || !whole.peaks.omega_peak) return s;
+  if (whole.stationary) return s;
+  const auto block_error = [](const base::RunningStatistics& values) {
+    return std::sqrt(values.sample_variance() / static_cast<double>(values.count()));
+  };
+  s.omega_centroid = spectral_centroid(whole.spectrum);
+  if (length >= minimum_spectrum_samples) {
+    base::RunningStatistics centroids;
+    for (std::size_t b = 0; b < settings.blocks; ++b) {
+      const SpectrumReport part = analyse_spectrum(x.subspan(b * length, length), dt, settings.spectrum);
+      if (part.stationary) break;
+      s.block_centroid.push_back(spectral_centroid(part.spectrum));
+      centroids.add(s.block_centroid.back());
+    }
+    if (centroids.count() == settings.blocks) {
+      s.omega_centroid_err = block_error(centroids);
+    } else {
+      s.block_centroid.clear();
+    }
+  }
+
+  if (!whole.peaks.omega_peak) return s;
   s.omega = whole.peaks.omega_peak;
   s.samples_per_period = 2.0 * std::numbers::pi / (*s.omega * dt);
   const std::size_t per = n / settings.frequency_blocks;
-  base::RunningStatistics blocks;
+  base::RunningStatistics peaks;
   for (std::size_t b = 0; b < settings.frequency_blocks; ++b) {
     const SpectrumReport part = analyse_spectrum(x.subspan(b * per, per), dt, settings.spectrum);
     if (part.stationary || part.peaks.peaks.empty()) return s;  // omega_err stays NaN
@@ -56,10 +84,9 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
       if (std::abs(p.omega - *s.omega) < std::abs(nearest - *s.omega)) nearest = p.omega;
     }
     if (std::abs(nearest - *s.omega) > part.spectrum.resolution) return s;
-    blocks.add(nearest);
+    peaks.add(nearest);
   }
-  s.omega_err = std::max(std::sqrt(blocks.sample_variance() / static_cast<double>(settings.frequency_blocks)),
-                         settings.frequency_accuracy * whole.spectrum.resolution);
+  s.omega_err = std::max(block_error(peaks), settings.frequency_accuracy * whole.spectrum.resolution);
   return s;
 }
 

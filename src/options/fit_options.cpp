@@ -66,6 +66,13 @@ void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {
   t.number("transient", r.transient, "Model time before the statistics' samples (--from statistics)");
   t.integer("seed", r.seed, "Seed of the model runs' initial perturbation (--from statistics)");
   t.integer("scan-points", r.statistics.scan_points, "Points of the log scan of Gamma (--from statistics)");
+  t.integer("blocks", r.statistics.statistics.blocks,
+            "Blocks of the batch-means errors of mean, std and centroid (--from statistics)");
+  t.flag("independent-statistics", r.independent_statistics,
+         "chi2 without the statistics' block correlations (--from statistics; as before 2026-12-24)");
+  t.text("frequency", r.frequency,
+         "Frequency statistic (--from statistics): peak (largest spectral peak) | centroid (spectral centroid, "
+         "continuous: for chaotic runs) | none");
 }
 
 bool GammaFitRequest::from_statistics() const {
@@ -114,6 +121,8 @@ fit::GammaFitSettings GammaFitRequest::step_settings() const {
 
 fit::GammaStatisticsSettings GammaFitRequest::statistics_settings() const {
   fit::GammaStatisticsSettings s = statistics;
+  s.frequency = fit::frequency_statistic_from_name(frequency);
+  s.correlated = !independent_statistics;
   if (gamma_min) s.gamma_min = *gamma_min;
   if (gamma_max) s.gamma_max = *gamma_max;
   return s;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "rheochaos/analysis/log_binning.hpp"
 #include "rheochaos/analysis/power_spectrum.hpp"
@@ -74,6 +75,25 @@ TEST(PowerSpectrum, SineWithWholePeriodsHasItsVarianceInOneLine) {
   EXPECT_NEAR(p.omega[k], omega0, 1e-12);
   EXPECT_NEAR(p.c[k], 1.5 * 1.5 * (static_cast<double>(n) * dt) / 4, 1e-9);
   EXPECT_NEAR(p.density[k] * p.domega, 1.5 * 1.5 / 2, 1e-12);
+}
+
+TEST(SpectralCentroid, TwoWholePeriodLinesGiveTheirPowerWeightedFrequency) {
+  // Lines at 8 and 21 whole periods with amplitudes 1.5 and 0.5: their powers are A²/2, so the
+  // centroid is (2.25 ω₁ + 0.25 ω₂)/2.5 exactly (the boxcar periodogram has no leakage here).
+  const double dt = 0.01, w1 = 2 * std::numbers::pi, w2 = 21.0 / 8.0 * w1;
+  const auto x = test::tones(800, dt, {{w1, 1.5}, {w2, 0.5}});
+  EXPECT_NEAR(spectral_centroid(periodogram(x, dt)), (2.25 * w1 + 0.25 * w2) / 2.5, 1e-10);
+}
+
+TEST(SpectralCentroid, WhiteNoiseCentresOnHalfTheNyquistFrequency) {
+  const auto x = test::ar1(1 << 14, 0.0, 1.0, 11);
+  const double dt = 0.5;
+  EXPECT_NEAR(spectral_centroid(welch_spectrum(x, dt)), 0.5 * std::numbers::pi / dt, 0.02 * std::numbers::pi / dt);
+}
+
+TEST(SpectralCentroid, ASpectrumWithoutPowerHasNone) {
+  const std::vector<double> constant(64, 3.0);
+  EXPECT_TRUE(std::isnan(spectral_centroid(periodogram(constant, 1.0))));
 }
 
 TEST(WelchSpectrum, AveragedEstimateOfAr1MatchesTheAnalyticSpectrum) {

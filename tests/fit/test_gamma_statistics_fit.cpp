@@ -65,6 +65,31 @@ TEST(SeriesStatistics, SineWaveMeanStdAndFrequencyWithinTheirErrors) {
                std::invalid_argument);
 }
 
+TEST(SeriesStatistics, BlockValuesGiveTheErrorsAndTheCentroidIsTheLinesFrequency) {
+  // A sine whose amplitude and frequency drift a little, so that the blocks differ.
+  std::vector<double> x;
+  for (int i = 0; i < 4000; ++i) {
+    const double t = 0.05 * i;
+    x.push_back(2.0 + (0.5 + 0.05 * std::sin(0.011 * t)) * std::sin((1.3 + 0.02 * std::cos(0.007 * t)) * t));
+  }
+  const auto s = rheochaos::analysis::series_statistics(x, 0.05);
+  ASSERT_EQ(s.block_mean.size(), 8u);
+  ASSERT_EQ(s.block_std.size(), 8u);
+  ASSERT_EQ(s.block_centroid.size(), 8u);
+  const auto error = [](const std::vector<double>& v) {
+    double m = 0, q = 0;
+    for (double a : v) m += a / static_cast<double>(v.size());
+    for (double a : v) q += (a - m) * (a - m);
+    return std::sqrt(q / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+  };
+  EXPECT_NEAR(error(s.block_mean), s.mean_err, 1e-12 * s.mean_err);
+  EXPECT_NEAR(error(s.block_std), s.std_err, 1e-9 * s.std_err);
+  EXPECT_NEAR(error(s.block_centroid), s.omega_centroid_err, 1e-12 * s.omega_centroid_err);
+  EXPECT_GT(s.omega_centroid_err, 0.0);
+  // The Hann window's leakage is symmetric about the line: the centroid is the line's ω.
+  EXPECT_NEAR(s.omega_centroid, 1.3, 0.03);
+}
+
 TEST(SeriesStatistics, NoiseMaximaAreNotAFrequency) {
   // White noise: the raw periodogram has maxima of prominence > 10 somewhere, but the blocks
   // do not share them, so there is no frequency with an error.
@@ -101,6 +126,19 @@ TEST(GammaStatisticsFit, RecoversGammaFromTheModelsOwnPeriodicRun) {
   EXPECT_EQ(fit.integrations, fit.profile.size() + 1);
   EXPECT_EQ(fit.delta_chi2, 1.0);
   EXPECT_FALSE(fit.rugged);
+}
+
+TEST(GammaStatisticsFit, TheSpectralCentroidRecoversGammaToo) {
+  GammaStatisticsSettings settings = narrow_scan(5e-4, 2e-3);
+  settings.frequency = FrequencyStatistic::centroid;
+  const auto fit = fit_gamma_statistics(synthetic(1e-3), experiment(1), settings);
+  ASSERT_TRUE(fit.converged) << fit.why;
+  ASSERT_EQ(fit.statistics.size(), 3u);
+  EXPECT_EQ(fit.statistics[2].name, "omega_centroid");
+  EXPECT_NEAR(fit.gamma.value, 1e-3, fit.gamma.error);
+  EXPECT_LT(fit.gamma.error, 2e-5);
+  EXPECT_EQ(frequency_statistic_from_name("centroid"), FrequencyStatistic::centroid);
+  EXPECT_THROW((void)frequency_statistic_from_name("median"), std::invalid_argument);
 }
 
 TEST(GammaStatisticsFit, AModelThatMissesTheDataScalesTheIntervalByChi2PerDof) {

@@ -309,6 +309,13 @@ TEST(CliFit, GammaFromTheStatisticsOfAStressControlledRun) {
   EXPECT_EQ(j.at("statistics").size(), 3u);
   EXPECT_EQ(j.at("gdot_model").size(), 1000u);
   EXPECT_EQ(j.at("profile_gamma").size(), j.at("profile_chi2").size());
+  const auto centroid = run_json("fit gamma " + file + " --from statistics" + experiment +
+                                 " --gamma-min 5e-4 --gamma-max 2e-3 --scan-points 5 --frequency centroid");
+  EXPECT_EQ(centroid.at("statistics").at(2).at("name"), "omega_centroid");
+  EXPECT_NEAR(centroid.at("gamma").get<double>(), 1e-3, centroid.at("gamma_err").get<double>());
+  const auto median = rheochaos_run("fit gamma " + file + " --from statistics" + experiment + " --frequency median");
+  EXPECT_EQ(median.exit_code, 2) << median.err;
+  EXPECT_NE(median.err.find("'median' is not one of none, peak, centroid"), std::string::npos) << median.err;
   const auto unknown = rheochaos_run("fit gamma " + file + " --from spectra" + experiment);
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_NE(unknown.err.find("--from 'spectra'"), std::string::npos) << unknown.err;

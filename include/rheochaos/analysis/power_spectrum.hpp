@@ -73,6 +73,12 @@ struct WelchOptions {
 [[nodiscard]] Spectrum periodogram(std::span<const double> x, double dt, Window window = Window::boxcar,
                                    Detrend detrend = Detrend::constant);
 
+// The spectrum's centroid Σ_{j≥1} ω_j density_j / Σ_{j≥1} density_j, the mean angular frequency
+// of the fluctuations' power (the mean, j = 0, left out). Unlike the largest peak it moves
+// continuously with the spectrum, so a statistic of chaotic runs built on it does not jump
+// between spectral maxima. NaN for a spectrum without power above ω = 0.
+[[nodiscard]] double spectral_centroid(const Spectrum& spectrum);
+
 [[nodiscard]] std::string_view to_string(Window window);
 [[nodiscard]] std::string_view to_string(Detrend detrend);
 [[nodiscard]] std::string_view to_string(Averaging averaging);

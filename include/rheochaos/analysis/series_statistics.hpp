@@ -10,11 +10,18 @@
 // hundredths of a resolution (spectral_peaks.hpp), and for a periodic series every block has
 // the same bias, so their spread alone underestimates the error (two phases of one periodic
 // orbit, 57 periods at Δt = 0.1: frequencies 0.0024 resolutions apart, block error 0.0003).
+// The spectral centroid (analysis::spectral_centroid of the same estimate) is the continuous
+// alternative to the peak. An integral over the spectrum, it needs no resolution, so its error
+// comes from the mean's blocks (with the peak's 4 the error itself would scatter by ~40 %).
+// The block values of mean, std and centroid are kept: the three are strongly correlated (in a
+// chaotic run of the model, +0.78 for mean and std, −0.61 for std and centroid), and a fit that
+// treats them as independent counts the same information twice.
 #include <cstddef>
 #include <limits>
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "rheochaos/analysis/spectrum_report.hpp"
 
@@ -36,6 +43,13 @@ struct SeriesStatistics {
   // raw periodogram of noise has maxima anywhere: such a peak is not the signal's).
   std::optional<double> omega;
   double omega_err = nan;
+  // The mean angular frequency of the fluctuations' power (NaN: a stationary series); its
+  // error is NaN where a block is stationary or shorter than minimum_spectrum_samples.
+  double omega_centroid = nan, omega_centroid_err = nan;
+  // Each block's value (`blocks` of them): the mean, the standard deviation linearised about the
+  // whole series' (s + (⟨(x − mean)²⟩_block − s²)/(2s), whose spread gives std_err), and the
+  // centroid (empty where omega_centroid_err is NaN).
+  std::vector<double> block_mean, block_std, block_centroid;
   double samples_per_period = std::numeric_limits<double>::infinity();  // 2π/(ω Δt)
   std::optional<std::string> sampling_warning;  // analysis::check_sampling's, if any
   std::size_t samples = 0;

@@ -4,27 +4,25 @@
 // batch-means errors), compared with the same statistics of model runs (fit::stress_run_rate)
 // sampled exactly as the data are (same Δt, same number of samples, same blocks and spectral
 // estimate, so the estimators' biases cancel):
-//     χ²(Γ) = Σ_k (s_k^data − s_k^model(Γ))² / (e_k,data² + e_k,model²).
+//     z_k = (s_k^data − s_k^model(Γ)) / √(e_k,data² + e_k,model²),   χ²(Γ) = statistics_chi2(z):
+// zᵀ R⁻¹ z with R the statistics' correlation from the data's and the run's blocks, corrected for
+// being estimated (statistics_chi2.hpp); with `correlated` false, χ² = Σ z_k².
 // Γ enters the model only through t = Γt′, y = √Γ y′, so at fixed L the statistics depend on
 // ℓ = L/√Γ and frequencies scale as f(ℓ)/Γ: the frequency is what determines Γ best. Each
 // model run is deterministic (the experiment's perturbation has a fixed seed), but where the
-// model is chaotic χ²(Γ) is not smooth, so the minimisation is derivative-free: a logarithmic
-// scan, then Brent's method (GSL, numerics::find_minimum) on ln Γ between the best scan point's
-// neighbours. The uncertainty is the profile interval where χ² rises by Δ = 1 from its minimum
-// (with one parameter, the profile is χ² itself) — by Δ = χ²/dof where that exceeds 1, i.e.
-// errors scaled by √(χ²/dof) when the model does not describe the data within their errors —
-// extended to the outermost evaluation below χ²_min + Δ where χ² is rugged. Where it is rugged
-// on a fine scale (chaotic runs: any change of Γ changes the trajectory, so χ² is a trend plus
-// O(1) noise and Brent lands on a spike), Γ and the interval come from a least-squares parabola
-// in ln Γ over the best scan point's neighbours (rugged_points more evaluations). The scan and
-// every later evaluation are returned as the profile.
+// model is chaotic χ²(Γ) is not smooth, so the minimisation is derivative-free and tolerates a
+// rugged χ²: minimise_gamma_profile (gamma_profile.hpp: a logarithmic scan, Brent's method, the
+// interval where χ² rises by Δ = max(1, χ²/dof), parabolas over a rugged χ²). The scan and every
+// later evaluation are returned as the profile.
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rheochaos/analysis/series_statistics.hpp"
 #include "rheochaos/fit/flow_curve_fit.hpp"
+#include "rheochaos/fit/gamma_profile.hpp"
 #include "rheochaos/fit/stress_run.hpp"
 
 namespace rheochaos::fit {
@@ -38,22 +36,32 @@ struct RateSeriesData {
   void validate() const;
 };
 
-struct GammaStatisticsSettings {
-  double gamma_min = 1e-4, gamma_max = 1.0;  // the scanned range (Γ is not sought outside it)
-  int scan_points = 13;                      // logarithmically spaced, ≥ 3
-  bool use_frequency = true;                 // include the dominant frequency where the data have a peak
+// Which frequency of the spectrum enters χ² besides the mean and the standard deviation.
+enum class FrequencyStatistic {
+  none,
+  peak,      // the largest peak (omega_peak): sharp for periodic runs, but in chaos a discrete
+             // statistic that jumps between spectral maxima (the heavy tail of the pulls)
+  centroid,  // the spectral centroid (omega_centroid): continuous in the spectrum
+};
+[[nodiscard]] std::string_view to_string(FrequencyStatistic frequency);
+// Inverse of to_string; throws std::invalid_argument naming the value and the choices.
+[[nodiscard]] FrequencyStatistic frequency_statistic_from_name(std::string_view name);
+
+// The scan, Brent's method and the rugged-χ² treatment: GammaProfileSettings (gamma_profile.hpp).
+struct GammaStatisticsSettings : GammaProfileSettings {
+  FrequencyStatistic frequency = FrequencyStatistic::peak;  // used where the data have it
+  // χ² with the statistics' joint batch-means correlation (mean, std and centroid from the same
+  // blocks; the peak's own blocks are taken as independent of them). false: as independent.
+  bool correlated = true;
   analysis::SeriesStatisticsSettings statistics;
   // Relative error floor of every statistic (the integrations' accuracy): an exactly periodic
   // series can have block errors of zero.
   double relative_error_floor = 1e-6;
-  double tolerance = 1e-5;  // of Brent's minimum and the profile's ends, in ln Γ
-  int rugged_points = 12;   // a rugged χ²: evaluations added for the parabola (< 3: none)
-  int max_iterations = 40;
 };
 
 // One statistic at the fitted Γ.
 struct StatisticComparison {
-  std::string name;  // "mean_gdot", "std_gdot", "omega_peak"
+  std::string name;  // "mean_gdot", "std_gdot", "omega_peak" or "omega_centroid"
   double data = 0.0, data_err = 0.0, model = 0.0, model_err = 0.0;
   double pull = 0.0;  // (data − model)/√(data_err² + model_err²)
 };

@@ -41,6 +41,8 @@ struct GammaFitRequest {
   int points = 65, seed = 1;  // seed: the statistics runs' perturbation
   std::string bc = "walls";
   std::string errors = "ar1";  // step fit: ar1 | independent
+  std::string frequency = "peak";  // statistics fit: none | peak | centroid
+  bool independent_statistics = false;  // statistics fit: χ² without the block correlations
   std::optional<double> gamma_min, gamma_max;  // each fit's defaults otherwise
   fit::GammaFitSettings settings;
   fit::GammaStatisticsSettings statistics;

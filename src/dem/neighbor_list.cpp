@@ -186,11 +186,7 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
-    detail::team_enter(&fork);
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = detail::team_enter(&fork);
     std::vector<Key>& out = buffers[static_cast<std::size_t>(t)];
     out.reserve(static_cast<std::size_t>(4 * n / static_cast<std::size_t>(nt) + 16));
     std::vector<std::uint32_t> mine;

@@ -794,11 +794,7 @@ void Simulation::integrate_first_half() {
   detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
-    detail::team_enter(&fork);
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = detail::team_enter(&fork);
     double mine = 0.0;
 #pragma omp for schedule(static) nowait
     for (std::ptrdiff_t i = 0; i < n; ++i) mine = std::max(mine, kick_drift<false>(k, d, i));

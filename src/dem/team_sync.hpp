@@ -9,7 +9,7 @@
 //   detail::team_fork(&fork);
 //   #pragma omp parallel
 //   {
-//     detail::team_enter(&fork);           // first statement
+//     const int thread = detail::team_enter(&fork);  // first statement
 //     … detail::team_release(&barrier);
 //     #pragma omp barrier
 //     detail::team_acquire(&barrier); …
@@ -53,12 +53,6 @@ inline void team_fork(const void* token) {
 #endif
 }
 
-#if defined(__SANITIZE_THREAD__)
-inline bool& ignoring_reads() {
-  thread_local bool ignoring = false;
-  return ignoring;
-}
-
 inline int team_thread() {
 #ifdef _OPENMP
   return omp_get_thread_num();
@@ -66,9 +60,16 @@ inline int team_thread() {
   return 0;
 #endif
 }
+
+#if defined(__SANITIZE_THREAD__)
+inline bool& ignoring_reads() {
+  thread_local bool ignoring = false;
+  return ignoring;
+}
 #endif
 
-inline void team_enter(const void* token) {
+// Returns the calling thread's number in the team.
+inline int team_enter(const void* token) {
 #if defined(__SANITIZE_THREAD__)
   if (team_thread() == 0) {
     AnnotateIgnoreWritesEnd(__FILE__, __LINE__);
@@ -78,6 +79,7 @@ inline void team_enter(const void* token) {
   }
 #endif
   team_acquire(token);
+  return team_thread();
 }
 
 inline void team_leave(const void* token) {

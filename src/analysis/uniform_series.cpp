@@ -14,6 +14,26 @@ std::string row(std::size_t i) { return "row " + std::to_string(i + 1); }
 
 }  // namespace
 
+IntervalDeviation worst_interval(std::span<const double> t) {
+  IntervalDeviation worst;
+  const std::size_t n = t.size();
+  if (n < 2) return worst;
+  const double mean_dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double deviation = std::abs((t[i] - t[i - 1]) / mean_dt - 1.0);
+    if (deviation > worst.relative) worst = {i, deviation};
+  }
+  return worst;
+}
+
+bool uniformly_sampled(std::span<const double> t, double tolerance) {
+  if (t.size() < 2) return false;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(t[i] > t[i - 1])) return false;
+  }
+  return worst_interval(t).relative <= tolerance;
+}
+
 UniformSeries make_uniform_series(std::span<const double> t, std::span<const double> x,
                                   const UniformSeriesOptions& options) {
   if (t.size() != x.size()) {
@@ -35,15 +55,7 @@ UniformSeries make_uniform_series(std::span<const double> t, std::span<const dou
   }
   const std::size_t n = t.size();
   const double mean_dt = (t[n - 1] - t[0]) / static_cast<double>(n - 1);
-  std::size_t worst = 0;
-  double worst_deviation = 0.0;
-  for (std::size_t i = 1; i < n; ++i) {
-    const double deviation = std::abs((t[i] - t[i - 1]) / mean_dt - 1.0);
-    if (deviation > worst_deviation) {
-      worst_deviation = deviation;
-      worst = i;
-    }
-  }
+  const auto [worst, worst_deviation] = worst_interval(t);
 
   UniformSeries series;
   series.t0 = t[0];

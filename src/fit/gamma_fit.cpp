@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "rheochaos/analysis/uniform_series.hpp"
 #include "rheochaos/base/validation.hpp"
 #include "rheochaos/numerics/roots.hpp"
 
@@ -131,9 +132,7 @@ GammaFit fit_gamma_step(const StepResponseData& data, const StepExperiment& expe
   const bool jacobian_nonzero = std::any_of(solution.jacobian.begin(), solution.jacobian.end(), [](double j) { return j != 0.0; });
   // AR(1) lags are sample indices: only for uniformly sampled data (to 10⁻⁶ of the spacing;
   // a DEM clock drifts by ~10⁻¹¹).
-  const double spacing = n > 1 ? (data.t.back() - data.t.front()) / static_cast<double>(n - 1) : 0.0;
-  bool uniform = n >= 3;
-  for (std::size_t i = 1; i < n && uniform; ++i) uniform = std::fabs(data.t[i] - data.t[i - 1] - spacing) <= 1e-6 * spacing;
+  const bool uniform = n >= 3 && analysis::uniformly_sampled(data.t);
   if (solution.undetermined.empty() && fit.dof > 0 && jacobian_nonzero && uniform) {
     fit.correlation = ar1_serial_correlation(solution.jacobian, std::span<const double>(solution.residuals.data(), n));
     if (settings.errors == ResidualCorrelation::ar1) scale = chi2_scale * fit.correlation.variance_ratio;

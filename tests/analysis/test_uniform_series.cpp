@@ -56,3 +56,20 @@ TEST(UniformSeries, BadValuesNameTheRow) {
   EXPECT_NE(error_of({0}, {1}).find("need at least 2"), std::string::npos);
   EXPECT_NE(error_of({0, 1}, {1}).find("2 times but 1 values"), std::string::npos);
 }
+
+TEST(UniformSeries, UniformSamplingIsTheRefusalRuleAsAYesOrNo) {
+  const std::vector<double> even{0.0, 0.5, 1.0, 1.5, 2.0};
+  EXPECT_TRUE(uniformly_sampled(even));
+  std::vector<double> jitter = even;
+  jitter[2] += 1e-9;  // 2·10⁻⁹ of the interval: round-off
+  EXPECT_TRUE(uniformly_sampled(jitter));
+  std::vector<double> binned{0.0, 0.2, 0.4, 1.4, 1.6};  // a gap, as in binned data
+  EXPECT_FALSE(uniformly_sampled(binned));
+  EXPECT_EQ(worst_interval(binned).index, 3u);  // 1.0 against the mean 0.4
+  EXPECT_NEAR(worst_interval(binned).relative, 1.5, 1e-12);
+  EXPECT_FALSE(uniformly_sampled(std::vector<double>{1.0}));
+  EXPECT_FALSE(uniformly_sampled(std::vector<double>{0.0, 1.0, 1.0, 2.0}));
+  // The same rule as make_uniform_series' refusal.
+  EXPECT_THROW((void)make_uniform_series(binned, binned), std::invalid_argument);
+  EXPECT_NO_THROW((void)make_uniform_series(jitter, jitter));
+}

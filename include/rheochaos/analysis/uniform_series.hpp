@@ -27,6 +27,17 @@ struct UniformSeriesOptions {
   double tolerance = 1e-6;
 };
 
+// The interval that deviates most from the mean interval (t.back() − t.front())/(n − 1): its
+// index i (the interval t[i] − t[i−1]; 0 for fewer than 2 times) and relative deviation.
+struct IntervalDeviation {
+  std::size_t index = 0;
+  double relative = 0.0;
+};
+[[nodiscard]] IntervalDeviation worst_interval(std::span<const double> t);
+
+// Increasing times whose intervals all lie within `tolerance` of their mean (at least 2 times).
+[[nodiscard]] bool uniformly_sampled(std::span<const double> t, double tolerance = UniformSeriesOptions{}.tolerance);
+
 // Throws std::invalid_argument with a one-line message naming the row and the value for: sizes
 // that differ, fewer than two samples, a NaN or infinite t or x, times that do not increase,
 // and (with `refuse`) non-uniform intervals.

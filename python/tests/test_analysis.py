@@ -174,6 +174,15 @@ def test_fit_gamma_statistics_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
     assert py["gamma"] == pytest.approx(1e-3, abs=2 * py["gamma_err"])
     arrays = rheochaos.fit_gamma_statistics(t=run["series"]["t"], gdot=run["series"]["mean_gdot"], **kw)
     assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-6)
+    centroid = rheochaos.fit_gamma_statistics(series, frequency="centroid", **kw)
+    ref = cli("fit", "gamma", str(series), "--from", "statistics", "--sigma", "0.17", "--points", "32", "--t-step", "100",
+              "--gamma-min", "5e-4", "--gamma-max", "2e-3", "--scan-points", "5", "--frequency", "centroid")
+    assert_same(*cli_fields(centroid, ref), rel=1e-9)
+    assert [s["name"] for s in centroid["statistics"]] == ["mean_gdot", "std_gdot", "omega_centroid"]
+    independent = rheochaos.fit_gamma_statistics(series, correlated=False, **kw)
+    assert independent["chi2"] != py["chi2"]  # the correlations enter chi2
+    with pytest.raises(ValueError, match="'median' is not one of none, peak, centroid"):
+        rheochaos.fit_gamma_statistics(series, frequency="median", **kw)
     with pytest.raises(ValueError, match="samples"):
         rheochaos.fit_gamma_statistics(t=np.arange(20.0), gdot=np.ones(20), sigma=0.17)
     with pytest.raises(TypeError):

@@ -199,6 +199,7 @@ GammaProfile minimise_gamma_profile(const std::function<double(double)>& functio
     }
     if (q) {
       fit.smoothed = true;
+      fit.parabola_lo = left, fit.parabola_hi = right;
       fit.delta_chi2 = std::max(1.0, q->minimum / dof_or_one);
       const double half = half_width(*q);
       x_hat = q->vertex;

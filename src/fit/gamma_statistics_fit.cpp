@@ -5,7 +5,9 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "rheochaos/analysis/uniform_series.hpp"
 #include "rheochaos/fit/statistics_chi2.hpp"
@@ -83,6 +85,24 @@ struct Objective {
     return evaluations.emplace(x, std::move(e)).first->second;
   }
 };
+
+// κ, the mean of e_model²/e_data² over the statistics and the runs in [lo, hi] in ln Γ, and the
+// number of those runs.
+std::pair<double, std::size_t> model_variance_ratio(const Objective& objective, double lo, double hi) {
+  double sum = 0.0;
+  std::size_t terms = 0, runs = 0;
+  for (const auto& [x, e] : objective.evaluations) {
+    if (x < lo || x > hi || !std::isfinite(e.chi2)) continue;
+    ++runs;
+    for (const auto& c : e.terms) {
+      if (c.data_err > 0.0 && std::isfinite(c.data_err) && std::isfinite(c.model_err)) {
+        sum += (c.model_err * c.model_err) / (c.data_err * c.data_err);
+        ++terms;
+      }
+    }
+  }
+  return {terms > 0 ? sum / static_cast<double>(terms) : std::numeric_limits<double>::quiet_NaN(), runs};
+}
 
 }  // namespace
 
@@ -166,12 +186,29 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
   fit.gamma.value = std::exp(profile.x);
   fit.gamma.error = GammaStatisticsFit::nan;
   if (std::isfinite(fit.chi2)) {
-    if (std::isfinite(profile.lo)) fit.profile_lo = std::exp(profile.lo);
-    if (std::isfinite(profile.hi)) fit.profile_hi = std::exp(profile.hi);
-    if (std::isfinite(profile.lo) && std::isfinite(profile.hi)) {
-      fit.gamma.error = fit.gamma.value * 0.5 * (profile.hi - profile.lo);
-    } else if (std::isfinite(profile.lo) || std::isfinite(profile.hi)) {
-      fit.gamma.error = fit.gamma.value * std::abs((std::isfinite(profile.lo) ? profile.lo : profile.hi) - profile.x);
+    double lo = profile.lo, hi = profile.hi;
+    if (profile.smoothed) {
+      // The parabola averages the model runs' noise over its evaluations (a chaotic run's
+      // statistics are a new realisation at every Γ), but χ²'s errors include the model's
+      // variance, which makes its curvature (1 + κ) times too small for the data's noise alone,
+      // κ = e_model²/e_data². The vertex's variance is the data's, 1/(1 + κ) of the interval's,
+      // plus the model's averaged over the N evaluations: the interval narrows by
+      // √((1 + κ/N)/(1 + κ)). (Without it, 89 chaotic round trips had pulls of width 0.66.)
+      const auto [kappa, n] = model_variance_ratio(objective, profile.parabola_lo, profile.parabola_hi);
+      if (std::isfinite(kappa) && n > 0) {
+        fit.model_variance_ratio = kappa;
+        const double narrowing = std::sqrt((1.0 + kappa / static_cast<double>(n)) / (1.0 + kappa));
+        fit.interval_narrowing = narrowing;
+        lo = profile.x - (profile.x - lo) * narrowing;
+        hi = profile.x + (hi - profile.x) * narrowing;
+      }
+    }
+    if (std::isfinite(lo)) fit.profile_lo = std::exp(lo);
+    if (std::isfinite(hi)) fit.profile_hi = std::exp(hi);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      fit.gamma.error = fit.gamma.value * 0.5 * (hi - lo);
+    } else if (std::isfinite(lo) || std::isfinite(hi)) {
+      fit.gamma.error = fit.gamma.value * std::abs((std::isfinite(lo) ? lo : hi) - profile.x);
     }
     fit.model_gdot = stress_run_rate(experiment, fit.gamma.value, dt, data.gdot.size());
   }

@@ -132,6 +132,8 @@ nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeries
   j["delta_chi2"] = fit.delta_chi2;
   j["rugged"] = fit.rugged;
   j["smoothed"] = fit.smoothed;
+  j["model_variance_ratio"] = number_or_null(fit.model_variance_ratio);
+  j["interval_narrowing"] = number_or_null(fit.interval_narrowing);
   nlohmann::json statistics = nlohmann::json::array();
   for (const auto& s : fit.statistics) {
     statistics.push_back({{"name", s.name}, {"data", number_or_null(s.data)}, {"data_err", number_or_null(s.data_err)},

@@ -45,6 +45,7 @@ struct GammaProfile {
   bool at_bound = false;          // the scan's smallest χ² is at an end of the scan
   bool failed = false;            // χ² was infinite at every scanned point
   bool rugged = false, smoothed = false;
+  double parabola_lo = nan, parabola_hi = nan;  // smoothed: the last parabola's bracket in ln Γ
   bool converged = false;         // false: at a bound, failed, or χ² does not determine Γ
   std::string why;
   std::vector<std::string> warnings;

@@ -81,6 +81,11 @@ struct GammaStatisticsFit {
                               // a spike (an extremum by > Δ against its neighbouring evaluations)
                               // between the best scan point's neighbours
   bool smoothed = false;      // rugged: Γ and the interval from a parabola fitted to χ²
+  // smoothed: κ = e_model²/e_data² averaged over the statistics and the last parabola's runs;
+  // the interval is narrowed by √((1 + κ/N)/(1 + κ)) (the parabola averages the model's noise
+  // over its N runs; χ²'s errors hold it in full). NaN: not smoothed.
+  double model_variance_ratio = nan;
+  double interval_narrowing = nan;  // that factor
   double chi2 = nan, chi2_dof = nan;
   std::size_t dof = 0;        // statistics used − 1
   bool converged = false;

@@ -1,4 +1,4 @@
-// rheochaos.fit_flowcurve, rheochaos.fit_gamma and rheochaos.fit_gamma_statistics: the
+// rheochaos.model_units, rheochaos.fit_flowcurve, rheochaos.fit_gamma and rheochaos.fit_gamma_statistics: the
 // `fit flowcurve` and `fit gamma [--from statistics]` commands (fit::study_flow_curves,
 // fit::fit_gamma_step, fit::fit_gamma_statistics) on files — CSV files or LAMMPS logs — read as
 // the CLI reads them (recording/fit_files.hpp), or on arrays; the
@@ -14,6 +14,7 @@
 #include "rheochaos/fit/flow_curve_study.hpp"
 #include "rheochaos/fit/gamma_fit.hpp"
 #include "rheochaos/fit/gamma_statistics_fit.hpp"
+#include "rheochaos/fit/model_units.hpp"
 #include "rheochaos/recording/fit_files.hpp"
 #include "rheochaos/recording/flow_curve_fit_directory.hpp"
 #include "rheochaos/reports/fit_reports.hpp"
@@ -80,6 +81,23 @@ void bind_fit(py::module_& m) {
       .def_readwrite("sigma_err", &CurveInput::sigma_err)
       .def_readwrite("gdot_err", &CurveInput::gdot_err)
       .def_readwrite("jammed", &CurveInput::jammed);
+
+  // fit::model_units: the model's units (b = c = 1, density 1) in the data's, as the fit's
+  // --json names them (stress_unit, ..., plate_mass_unit; length and plate mass need a density).
+  m.def(
+      "model_units",
+      [](double b, double c, std::optional<double> density) {
+        const fit::ModelUnits u = fit::model_units(b, c, density);
+        py::dict d;
+        d["stress_unit"] = u.stress;
+        d["rate_unit"] = u.rate;
+        d["time_unit"] = u.time;
+        d["length_unit"] = u.length;
+        d["plate_mass_unit"] = u.plate_mass;
+        d["density"] = density ? py::cast(*density) : py::none();
+        return d;
+      },
+      py::arg("b"), py::arg("c"), py::arg("density") = py::none());
 
   m.def(
       "_fit_flowcurve",

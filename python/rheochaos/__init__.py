@@ -12,6 +12,7 @@ returns a dict with the fields of the command's ``--json`` output.
     spectrum                                power spectrum of a time series (spectrum)
     fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
     fit_gamma_statistics                    Gamma from a stress-controlled run (fit gamma --from statistics)
+    model_units                             the model's units (b = c = 1) in a fit's data units
     dem_shear, dem_flowcurve, dem_stress    DEM protocols (dem shear, dem flowcurve, dem stress)
 
 Runs return their series and states as NumPy arrays too, take ``observer`` callables, release
@@ -522,6 +523,16 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
     if not result["converged"]:
         raise FitError("the Gamma fit did not converge: " + result["why"], result)
     return result
+
+
+def model_units(b: float, c: float, density: Optional[float] = None) -> dict:
+    """The model's units (b = c = 1, density 1) in the units of data fitted with ``b``, ``c``
+    (``fit::model_units``, as ``fit flowcurve --density`` reports them): ``stress_unit`` b/c,
+    ``rate_unit`` b^2/c, ``time_unit``; with the data's mass ``density`` (the DEM's
+    phi/(pi <r^2>)) also ``length_unit`` sqrt(S/rho)/R and ``plate_mass_unit`` rho * length, the
+    unit of ``plate_mass`` for a top plate of mass M per unit area (NaN without a density).
+    b or c not > 0, or a density not > 0: ValueError naming the value."""
+    return _core.model_units(float(b), float(c), None if density is None else float(density))
 
 
 _DEM_DOC = """    System (None: the command's default): ``particles`` [2000] disks of diameters 0.7, 0.8,

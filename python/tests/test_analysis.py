@@ -116,6 +116,25 @@ def test_fit_flowcurve_jammed_points_are_constraints_as_in_the_cli(cli, tmp_path
         rheochaos.fit_flowcurve(dict(sigma=sigma, gdot=gdot, jammed=jammed[:-1], phi=0.81))
 
 
+def test_model_units_are_the_fits_conversion():
+    # the fit's --json conversion for its own b, c and --density, and the scales' definitions
+    sigma = np.geomspace(0.01, 1.0, 12)
+    gdot = 0.3 * np.sqrt(sigma) - 0.5 * sigma + 2.0 * sigma**2
+    fit = rheochaos.fit_flowcurve([dict(sigma=sigma, gdot=gdot, phi=0.8)], ignore_errors=True, density=1.5)
+    u = rheochaos.model_units(fit["b"], fit["c"], density=1.5)
+    for key in ("stress_unit", "rate_unit", "time_unit", "length_unit", "plate_mass_unit", "density"):
+        assert math.isclose(u[key], fit[key], rel_tol=1e-12), key
+    u = rheochaos.model_units(0.5, 2.0, density=1.5)
+    assert math.isclose(u["stress_unit"], 0.25) and math.isclose(u["rate_unit"], 0.125)
+    assert math.isclose(u["length_unit"], math.sqrt(0.25 / 1.5) / 0.125)
+    assert math.isclose(u["plate_mass_unit"], 1.5 * u["length_unit"])
+    bare = rheochaos.model_units(0.5, 2.0)
+    assert math.isnan(bare["length_unit"]) and bare["density"] is None
+    for bad in (dict(b=0.0, c=1.0), dict(b=1.0, c=-1.0), dict(b=1.0, c=1.0, density=0.0)):
+        with pytest.raises(ValueError):
+            rheochaos.model_units(**bad)
+
+
 def test_fit_flowcurve_bad_data():
     good = model_curves((0.78,))[0]
     with pytest.raises(ValueError, match="sigma"):

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The DEM's oscillations under the paper's wall-driven stress control, against the model's
+# prediction (issue 10, "Gamma fitted from a DEM stress step predicts the DEM's oscillation
+# frequency"; data/dem_fit/README.md, section "Oscillations"; README, loop item 6).
+#
+#   scripts/dem_oscillation_loop.sh run OUT N PHI SIGMA T_END [BIN]
+#                  one long `dem stress` run (frozen rough bottom, rigid top layer driven by
+#                  sigma*Lx, its disks' mass; no rate feedback), seed 1, dt 0.05, sampled every
+#                  time unit, checkpoint every 2000: resumable — a run that stopped (or a
+#                  later T_END) continues from OUT/NAME/checkpoint.h5, a finished one is skipped
+#   scripts/dem_oscillation_loop.sh runs OUT [BIN]
+#                  the runs data/dem_fit/oscillation holds, one after the other
+#   scripts/dem_oscillation_loop.sh analyse DATA OUT [BIN]
+#                  rate series (every 10 time units) of the runs in OUT into DATA, then spectra,
+#                  the model's prediction and the figure (dem_oscillation_analyse.py)
+#   scripts/dem_oscillation_loop.sh tables DATA [BIN]
+#                  the analysis from the shipped tables in DATA alone (no DEM run needed)
+#
+# One thread, nice 19 (the machine is shared).
+set -euo pipefail
+stage=${1:?stage: run, runs, analyse or tables}
+here=$(dirname "$0")
+
+run() {  # run OUT N PHI SIGMA T_END [BIN]
+  local out=$1 n=$2 phi=$3 sigma=$4 t_end=$5 bin=${6:-build/bin/rheochaos}
+  local dir=$out/osc_phi${phi}_N${n}_sigma$sigma
+  mkdir -p "$out"
+  if [[ -f $dir/summary.json ]] && grep -q '"stopped": *false' "$dir/summary.json" &&
+     /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open('$dir/summary.json'))['t_end'] >= $t_end else 1)"; then
+    echo "done: $dir"; return 0
+  fi
+  local mode=(--force)
+  [[ -f $dir/checkpoint.h5 ]] && mode=(--resume)
+  echo "$(date -u +%H:%M:%S) start $dir ${mode[*]}"
+  nice -n 19 "$bin" dem stress --threads 1 "${mode[@]}" --output "$dir" --particles "$n" --phi "$phi" \
+    --seed 1 --dt 0.05 --sigma "$sigma" --t-end "$t_end" --sample-every 20 --checkpoint-time 2000 \
+    --json > "$dir.json" 2> "$dir.stderr" || { echo "failed $dir (see $dir.stderr)" >&2; return 1; }
+  echo "$(date -u +%H:%M:%S) end $dir"
+}
+
+case $stage in
+run) shift; run "$@" ;;
+runs)
+  out=${2:?output directory}; bin=${3:-build/bin/rheochaos}
+  # phi = 0.798: between fit B's law phi_c = 0.7974 and phi_sigma = 0.7985 (the paper's path 1);
+  # sigma below / inside / above the law's predicted time-dependent window
+  for sigma in 0.00045 0.0015 0.00015; do run "$out" 32000 0.798 $sigma 40000 "$bin"; done
+  ;;
+analyse)
+  data=${2:?data directory}; out=${3:?run directory}; bin=${4:-build/bin/rheochaos}
+  /usr/bin/python3 "$here/dem_oscillation_analyse.py" --data "$data" --runs "$out" --bin "$bin"
+  ;;
+tables)
+  data=${2:?data directory}; bin=${3:-build/bin/rheochaos}
+  /usr/bin/python3 "$here/dem_oscillation_analyse.py" --data "$data" --bin "$bin"
+  ;;
+*) echo "unknown stage $stage (run, runs, analyse or tables)" >&2; exit 2 ;;
+esac

@@ -42,9 +42,13 @@ case $stage in
 run) shift; run "$@" ;;
 runs)
   out=${2:?output directory}; bin=${3:-build/bin/rheochaos}
-  # phi = 0.798: between fit B's law phi_c = 0.7974 and phi_sigma = 0.7985 (the paper's path 1);
-  # sigma below / inside / above the law's predicted time-dependent window
-  for sigma in 0.00045 0.0015 0.00015; do run "$out" 32000 0.798 $sigma 40000 "$bin"; done
+  # phi = 0.80 (a fitted packing; fit B's own a puts the time-dependent window at
+  # 6.0e-5 .. 2.7e-4 and the jammed one at 2.7e-4 .. 2.0e-3): inside, above, in the jammed window
+  run "$out" 32000 0.80 0.00015 50000 "$bin"
+  run "$out" 32000 0.80 0.003 20000 "$bin"
+  run "$out" 32000 0.80 0.00045 20000 "$bin"
+  # phi = 0.798 (between the law's phi_c and phi_sigma; the paper's path 1): stopped at t = 5809
+  # after it had flowed steadily for 3000 time units (extend with `run` and a later T_END)
   ;;
 analyse)
   data=${2:?data directory}; out=${3:?run directory}; bin=${4:-build/bin/rheochaos}

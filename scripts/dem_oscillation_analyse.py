@@ -1,0 +1,290 @@
+#!/usr/bin/python3
+"""The DEM's oscillations under wall-driven stress control against the model's prediction
+(issue 10: "Gamma fitted from a DEM stress step predicts the DEM's oscillation frequency").
+
+    scripts/dem_oscillation_analyse.py --data DATA [--runs RUNS] [--bin BIN]
+
+DATA is data/dem_fit/oscillation. With RUNS (the directory of scripts/dem_oscillation_loop.sh
+runs, osc_phi*_N*_sigma*) each run's rate series is written into DATA first (rate_NAME.csv:
+t, mean_gdot, sigma_xy, pressure, coordination, each the mean of 10 consecutive samples, i.e.
+over 10 time units, so the shipped series is not aliased) with its geometry (runs.json: gap L,
+box, top-wall mass per length M, density rho = N/(Lx Ly)); without RUNS the shipped tables
+alone are analysed.
+
+Per run, in DEM units (the model's units only inside the model commands):
+- the DEM: the Welch spectrum of gdot(t) after the transient (`rheochaos spectrum`), and the
+  batch statistics of the same window — mean, std and the dominant frequency with its error
+  over 4 blocks, reported only where every block has its peak there
+  (analysis::series_statistics, through `fit gamma --from statistics` on the series converted
+  to model units, which also gives the Gamma those statistics imply);
+- the model for the same cell: fit B (data/dem_fit/fit_constrained: its a(phi) law, and the
+  packing's own fitted a), the model's units from fit::model_units (rheochaos.model_units)
+  with the run's density, sigma' = sigma/S, L' = L/l, plate mass M' = M/(rho l) (the top layer
+  is a rigid plate of mass M per length driven by sigma Lx: `--bc plate`), and Gamma from the
+  DEM stress steps (data/dem_fit/gamma/gamma_loop.json) at its value and its 1-sigma ends:
+  `rheochaos stability` (regime, k_c, onset frequency, critical length), `rheochaos integrate`
+  plus `rheochaos spectrum` (mean, std, dominant frequency of the run) and `rheochaos
+  classify` at the central Gamma (the class).
+Writes DATA/oscillation.json and DATA/oscillation.png.
+"""
+import argparse
+import csv
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+FIT = ROOT / "data/dem_fit/fit_constrained"
+GAMMA_FILE = ROOT / "data/dem_fit/gamma/gamma_loop.json"
+AVERAGE = 10  # samples (time units) per row of the shipped series
+T_TRANSIENT = 5000.0  # DEM time dropped before the spectra and statistics (35 % of shorter runs)
+MODEL_T_END = 1500.0  # model time of the model runs (transient 300 dropped)
+MODEL_TRANSIENT = 300.0
+POINTS = 100
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def cli(binary, *args):
+    out = subprocess.run([binary, *map(str, args), "--json"], capture_output=True, text=True)
+    if out.returncode:
+        raise RuntimeError(f"{' '.join(map(str, args))}: {out.stderr.strip()}")
+    return json.loads(out.stdout)
+
+
+def write_table(path, columns, header):
+    names = list(columns)
+    with open(path, "w") as f:
+        f.write("".join(f"# {h}\n" for h in header))
+        f.write(",".join(names) + "\n")
+        for row in zip(*(columns[n] for n in names)):
+            f.write(",".join(f"{v:.6g}" for v in row) + "\n")
+
+
+def collect(runs, data):
+    """Rate series (10-sample means) and geometry of the runs in RUNS into DATA."""
+    import h5py
+
+    geometry = {}
+    for d in sorted(runs.glob("osc_phi*_N*_sigma*")):
+        done = runs / f"{d.name}.json"
+        if not (d / "checkpoint.h5").is_file() or not done.is_file() or not done.read_text().strip():
+            continue  # not started, or still running
+        s = read_csv(d / "time_series.csv")
+        n = len(s["t"]) // AVERAGE * AVERAGE
+        cols = {k: s[k][:n].reshape(-1, AVERAGE).mean(axis=1)
+                for k in ("t", "mean_gdot", "sigma_xy", "pressure", "coordination")}
+        with h5py.File(d / "checkpoint.h5", "r") as f:
+            group = f["arrays/particle.group"][:]
+            mass = f["arrays/particle.mass"][:]
+            lx, ly = float(f["arrays/box.lx"][0]), float(f["arrays/box.ly"][0])
+        summary = json.loads(done.read_text())
+        g = dict(particles=int(summary["particles"]), phi=float(d.name.split("_")[1][3:]),
+                 sigma=float(summary["sigma"]), gap=float(summary["gap"]), lx=lx, ly=ly,
+                 wall_mass_per_length=float(mass[group == 2].sum()) / lx,
+                 density=len(mass) / (lx * ly), t_end=float(s["t"][-1]),
+                 stopped=bool(summary["stopped"]), wall_seconds=float(summary["wall_seconds"]))
+        geometry[d.name] = g
+        write_table(data / f"rate_{d.name}.csv", cols,
+                    [f"rheochaos dem stress (walls) {d.name}: means over {AVERAGE} samples (time units)",
+                     f"N = {g['particles']}, phi = {g['phi']}, sigma = {g['sigma']}, gap L = {g['gap']:.4f}, "
+                     f"top-wall mass per length {g['wall_mass_per_length']:.4f}"])
+    old = json.loads((data / "runs.json").read_text()) if (data / "runs.json").is_file() else {}
+    old.update(geometry)
+    (data / "runs.json").write_text(json.dumps(old, indent=1) + "\n")
+
+
+def model_args(law, phi, fit):
+    """Model flags in the model's units (b = c = 1): fit B's law, or the packing's own a."""
+    if law == "law":
+        return ["--config", FIT / "model.toml"]
+    a = np.interp(phi, fit["phi"], fit["a"])  # own a (interpolated between fitted packings)
+    return ["--a", a * math.sqrt(fit["c"]) / fit["b"] ** 1.5]
+
+
+def model_prediction(binary, rc, fit, g, gammas, data, tmp):
+    u = rc.model_units(fit["b"], fit["c"], density=g["density"])
+    sigma, length = g["sigma"] / u["stress_unit"], g["gap"] / u["length_unit"]
+    plate = g["wall_mass_per_length"] / u["plate_mass_unit"]
+    cell = ["--phi", g["phi"], "--sigma", sigma, "--bc", "plate", "--length", length, "--plate-mass", plate]
+    out = dict(units=u, sigma_model=sigma, length_model=length, plate_mass_model=plate, laws={})
+    for law in ("law", "own_a"):
+        m = model_args(law, g["phi"], fit)
+        rows = []
+        for gamma in gammas:
+            st = cli(binary, "stability", *m, *cell, "--gamma", gamma)
+            row = dict(gamma=gamma, regime=st["regime"], state=st["state"], k_c=st.get("k_c"),
+                       critical_length=st.get("critical_length"), lowest_wavenumber=st.get("lowest_wavenumber"),
+                       onset_frequency_dem=(st["onset_frequency"] / u["time_unit"]
+                                            if st.get("onset_frequency") else None),
+                       gdot_stationary_dem=(st["gdot"] * u["rate_unit"] if st.get("gdot") is not None else None))
+            d = tmp / f"{law}_{gamma}"
+            run = cli(binary, "integrate", *m, *cell, "--gamma", gamma, "--t-end", MODEL_T_END, "--points", POINTS,
+                      "--output-interval", 0.1, "--field-every", 0, "--initial", "flow", "--output", d, "--force")
+            if run["status"] != "completed":
+                row.update(run_status=run["status"])
+            else:
+                sp = cli(binary, "spectrum", d / "time_series.csv", "--t-min", MODEL_TRANSIENT)
+                ts = read_csv(d / "time_series.csv")
+                keep = ts["t"] > MODEL_TRANSIENT
+                mean, std = float(ts["mean_gdot"][keep].mean()), float(ts["mean_gdot"][keep].std())
+                row.update(oscillating=bool(std > 1e-3 * abs(mean)),
+                           mean_gdot_dem=mean * u["rate_unit"],
+                           std_gdot_dem=float(ts["mean_gdot"][keep].std()) * u["rate_unit"],
+                           omega_peak_dem=(sp["omega_peak"] / u["time_unit"] if sp.get("omega_peak") else None),
+                           fundamental_dem=(sp["fundamental"] / u["time_unit"] if sp.get("fundamental") else None))
+                if not row["oscillating"]:  # steady: a "peak" of rounding noise is no frequency
+                    row.update(omega_peak_dem=None, fundamental_dem=None)
+                if gamma == gammas[1]:
+                    spectrum_table(binary, d / "time_series.csv", MODEL_TRANSIENT, u["time_unit"], u["rate_unit"],
+                                   tmp / f"sp_{law}", data / f"spectrum_model_{law}_{g['name']}.csv")
+            if gamma == gammas[1]:
+                cl = cli(binary, "classify", *m, *cell, "--gamma", gamma, "--points", POINTS, "--t-max", 1000,
+                         "--t-min", 500)
+                row.update(classify=cl["class"], classify_omega_dem=(cl["omega_peak"] / u["time_unit"]
+                                                                     if cl.get("omega_peak") else None))
+            rows.append(row)
+        out["laws"][law] = rows
+    return out
+
+
+def spectrum_table(binary, path, t_min, time_unit, rate_unit, out, table):
+    """Welch spectrum of a series, converted to DEM units, into TABLE (omega, c)."""
+    cli(binary, "spectrum", path, "--t-min", t_min, "--method", "welch", "--segment-length", 2048, "--output", out)
+    s = read_csv(out / "spectrum.csv")
+    keep = s["omega"] > 0
+    write_table(table, dict(omega=s["omega"][keep] / time_unit, c=s["c"][keep] * rate_unit**2 * time_unit),
+                [f"Welch spectrum of {path.parent.name} in DEM units (rheochaos spectrum --method welch)"])
+
+
+def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
+    path = data / f"rate_{name}.csv"
+    s = read_csv(path)
+    t_start = min(T_TRANSIENT, 0.35 * s["t"][-1])
+    keep = s["t"] > t_start
+    res = dict(t_start=t_start, t_end=float(s["t"][-1]), mean_gdot=float(s["mean_gdot"][keep].mean()),
+               std_gdot=float(s["mean_gdot"][keep].std()))
+    if keep.sum() < 400:
+        res["why"] = "too short after the transient for spectra"
+        return res
+    sp = cli(binary, "spectrum", path, "--t-min", t_start, "--method", "welch", "--output", tmp / f"dem_{name}")
+    res["welch"] = {k: sp.get(k) for k in ("omega_peak", "fundamental", "peaks", "background", "resolution",
+                                          "segments", "sampling_warning")}
+    res["welch"]["peaks"] = (sp.get("peaks") or [])[:5]
+    w = read_csv(tmp / f"dem_{name}" / "spectrum.csv")
+    pos = w["omega"] > 0
+    write_table(data / f"spectrum_dem_{name}.csv", dict(omega=w["omega"][pos], c=w["c"][pos]),
+                [f"Welch spectrum of rate_{name}.csv after t = {t_start:g} (rheochaos spectrum --method welch)"])
+    # batch statistics (series_statistics via fit gamma --from statistics), in model units
+    u = rc.model_units(fit["b"], fit["c"], density=g["density"])
+    model_file = tmp / f"model_units_{name}.csv"
+    write_table(model_file, dict(t=s["t"][keep] / u["time_unit"], mean_gdot=s["mean_gdot"][keep] / u["rate_unit"]),
+                [f"{name} in model units"])
+    cell = ["--phi", g["phi"], "--sigma", g["sigma"] / u["stress_unit"], "--bc", "plate",
+            "--length", g["gap"] / u["length_unit"], "--plate-mass", g["wall_mass_per_length"] / u["plate_mass_unit"]]
+    fits = {}
+    for law in ("law", "own_a"):
+        out = subprocess.run([binary, "fit", "gamma", str(model_file), "--from", "statistics", "--json",
+                              *map(str, model_args(law, g["phi"], fit)), *map(str, cell), "--points", str(POINTS),
+                              "--gamma-min", "1e-3", "--gamma-max", "0.3", "--scan-points", "9"],
+                             capture_output=True, text=True)
+        j = json.loads(out.stdout) if out.stdout.strip() else dict(error=out.stderr.strip())
+        stats = {}
+        for st in j.get("statistics", []):
+            scale = u["rate_unit"] if st["name"] != "omega_peak" else 1.0 / u["time_unit"]
+            stats[st["name"]] = dict(data=st["data"] * scale, data_err=st["data_err"] * scale,
+                                     model=st["model"] * scale if st["model"] is not None else None, pull=st["pull"])
+        fits[law] = dict(gamma=j.get("gamma"), gamma_err=j.get("gamma_err"), chi2_dof=j.get("chi2_dof"),
+                         converged=j.get("converged"), warnings=j.get("warnings"), statistics=stats,
+                         error=j.get("error"))
+    res["statistics_fit"] = fits
+    first = next(iter(fits.values()))["statistics"]
+    res["omega_blocks"] = first.get("omega_peak")  # None: the blocks share no peak
+    return res
+
+
+def figure(data, result):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = list(result["runs"])
+    fig, axes = plt.subplots(2, 1, figsize=(8.5, 8.5))
+    ax = axes[0]
+    for name in names:
+        s = read_csv(data / f"rate_{name}.csv")
+        ax.plot(s["t"], s["mean_gdot"], lw=0.7, label=name.replace("osc_", ""))
+    ax.set_yscale("log")
+    ax.set_xlabel("t (DEM units)")
+    ax.set_ylabel(r"$\dot\gamma$ = wall velocity / L")
+    ax.legend(fontsize=7)
+    ax.set_title("DEM, wall-driven stress control (rate: means over 10 time units)", fontsize=9)
+    ax = axes[1]
+    for i, name in enumerate(names):
+        r = result["runs"][name]
+        color = f"C{i}"
+        path = data / f"spectrum_dem_{name}.csv"
+        if path.is_file():
+            sp = read_csv(path)
+            ax.loglog(sp["omega"], sp["c"], color=color, lw=0.9, label=f"DEM {name.replace('osc_', '')}")
+        for law, style in (("law", "--"), ("own_a", ":")):
+            row = r["model"]["laws"][law][1]
+            path = data / f"spectrum_model_{law}_{name}.csv"
+            if path.is_file() and row.get("oscillating"):  # a steady model's spectrum is rounding noise
+                msp = read_csv(path)
+                ax.loglog(msp["omega"], msp["c"], color=color, lw=0.8, ls=style, alpha=0.8,
+                          label=f"model ({law}), {row.get('classify')}")
+            lo, hi = [x.get("omega_peak_dem") for x in (r["model"]["laws"][law][0], r["model"]["laws"][law][2])]
+            if row.get("omega_peak_dem"):
+                ax.axvspan(min(v for v in (lo, hi, row["omega_peak_dem"]) if v),
+                           max(v for v in (lo, hi, row["omega_peak_dem"]) if v), color=color, alpha=0.12)
+    ax.set_xlabel(r"$\omega$ (DEM units)")
+    ax.set_ylabel(r"$C(\omega)$ (Welch)")
+    ax.legend(fontsize=6, ncol=2)
+    ax.set_title("spectra: DEM (solid), model with fit B's law (--) and own a (:); "
+                 "shaded: model's peak over Gamma +- err", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(data / "oscillation.png", dpi=90)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--data", required=True, type=Path)
+    p.add_argument("--runs", type=Path)
+    p.add_argument("--bin", default="build/bin/rheochaos")
+    args = p.parse_args()
+    binary = str(Path(args.bin).resolve())
+    sys.path.insert(0, str(Path(binary).parent.parent / "python"))
+    import rheochaos as rc
+
+    args.data.mkdir(parents=True, exist_ok=True)
+    if args.runs:
+        collect(args.runs, args.data)
+    fit = json.loads((FIT / "fit.json").read_text())
+    gl = json.loads(GAMMA_FILE.read_text())["gamma"]
+    gammas = [gl["lo"], gl["value"], gl["hi"]]
+    geometry = json.loads((args.data / "runs.json").read_text())
+    result = dict(gamma=gl, runs={})
+    with tempfile.TemporaryDirectory() as t:
+        tmp = Path(t)
+        for name, g in geometry.items():
+            g["name"] = name
+            result["runs"][name] = dict(geometry=g, dem=dem_analysis(binary, rc, fit, name, g, args.data, gl, tmp),
+                                        model=model_prediction(binary, rc, fit, g, gammas, args.data, tmp))
+            print(f"{name}: done", file=sys.stderr)
+    (args.data / "oscillation.json").write_text(json.dumps(result, indent=1, default=float) + "\n")
+    figure(args.data, result)
+
+
+if __name__ == "__main__":
+    main()

@@ -17,8 +17,10 @@ Per run, in DEM units (the model's units only inside the model commands):
   over 4 blocks, reported only where every block has its peak there
   (analysis::series_statistics, through `fit gamma --from statistics` on the series converted
   to model units, which also gives the Gamma those statistics imply);
-- the model for the same cell: fit B (data/dem_fit/fit_constrained: its a(phi) law, and the
-  packing's own fitted a), the model's units from fit::model_units (rheochaos.model_units)
+- the model for the same cell: fit B (data/dem_fit/fit_constrained: its a(phi) law; the
+  packing's own fitted a, interpolated between fitted packings; and, as a check of what the
+  flow curve alone decides, the a whose g(sigma) passes through the DEM run's mean rate, b and c
+  kept), the model's units from fit::model_units (rheochaos.model_units)
   with the run's density, sigma' = sigma/S, L' = L/l, plate mass M' = M/(rho l) (the top layer
   is a rigid plate of mass M per length driven by sigma Lx: `--bc plate`), and Gamma from the
   DEM stress steps (data/dem_fit/gamma/gamma_loop.json) at its value and its 1-sigma ends:
@@ -42,10 +44,12 @@ ROOT = Path(__file__).resolve().parent.parent
 FIT = ROOT / "data/dem_fit/fit_constrained"
 GAMMA_FILE = ROOT / "data/dem_fit/gamma/gamma_loop.json"
 AVERAGE = 10  # samples (time units) per row of the shipped series
-T_TRANSIENT = 5000.0  # DEM time dropped before the spectra and statistics (35 % of shorter runs)
+TRANSIENT = 0.4  # fraction of a DEM run dropped before its spectra and statistics (the wall's
+#                  stress and the bulk's sigma_xy take 10 000-20 000 time units to agree)
 MODEL_T_END = 1500.0  # model time of the model runs (transient 300 dropped)
 MODEL_TRANSIENT = 300.0
 POINTS = 100
+LAWS = ("law", "own_a", "matched_a")
 
 
 def read_csv(path):
@@ -103,22 +107,30 @@ def collect(runs, data):
     (data / "runs.json").write_text(json.dumps(old, indent=1) + "\n")
 
 
-def model_args(law, phi, fit):
-    """Model flags in the model's units (b = c = 1): fit B's law, or the packing's own a."""
+def model_args(law, phi, fit, matched_a=None):
+    """Model flags in the model's units (b = c = 1): fit B's law, the packing's own a, or the a
+    whose flow curve passes through the DEM run's (sigma, mean rate)."""
     if law == "law":
         return ["--config", FIT / "model.toml"]
-    a = np.interp(phi, fit["phi"], fit["a"])  # own a (interpolated between fitted packings)
+    a = matched_a if law == "matched_a" else np.interp(phi, fit["phi"], fit["a"])  # own: interpolated
     return ["--a", a * math.sqrt(fit["c"]) / fit["b"] ** 1.5]
 
 
-def model_prediction(binary, rc, fit, g, gammas, data, tmp):
+def matched_a(fit, sigma, rate):
+    """a of g(sigma) = a sigma^1/2 - b sigma + c sigma^2 = rate (DEM units)."""
+    return (rate + fit["b"] * sigma - fit["c"] * sigma**2) / math.sqrt(sigma)
+
+
+def model_prediction(binary, rc, fit, g, gammas, data, tmp, dem_rate):
     u = rc.model_units(fit["b"], fit["c"], density=g["density"])
     sigma, length = g["sigma"] / u["stress_unit"], g["gap"] / u["length_unit"]
     plate = g["wall_mass_per_length"] / u["plate_mass_unit"]
     cell = ["--phi", g["phi"], "--sigma", sigma, "--bc", "plate", "--length", length, "--plate-mass", plate]
-    out = dict(units=u, sigma_model=sigma, length_model=length, plate_mass_model=plate, laws={})
-    for law in ("law", "own_a"):
-        m = model_args(law, g["phi"], fit)
+    a_m = matched_a(fit, g["sigma"], dem_rate)
+    out = dict(units=u, sigma_model=sigma, length_model=length, plate_mass_model=plate, laws={},
+               a_own=float(np.interp(g["phi"], fit["phi"], fit["a"])), a_matched=a_m)
+    for law in LAWS:
+        m = model_args(law, g["phi"], fit, a_m)
         rows = []
         for gamma in gammas:
             st = cli(binary, "stability", *m, *cell, "--gamma", gamma)
@@ -169,11 +181,11 @@ def spectrum_table(binary, path, t_min, time_unit, rate_unit, out, table):
 def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
     path = data / f"rate_{name}.csv"
     s = read_csv(path)
-    t_start = min(T_TRANSIENT, 0.35 * s["t"][-1])
+    t_start = TRANSIENT * float(s["t"][-1])
     keep = s["t"] > t_start
     res = dict(t_start=t_start, t_end=float(s["t"][-1]), mean_gdot=float(s["mean_gdot"][keep].mean()),
                std_gdot=float(s["mean_gdot"][keep].std()))
-    if keep.sum() < 400:
+    if keep.sum() < 200:
         res["why"] = "too short after the transient for spectra"
         return res
     sp = cli(binary, "spectrum", path, "--t-min", t_start, "--method", "welch", "--output", tmp / f"dem_{name}")
@@ -192,7 +204,7 @@ def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
     cell = ["--phi", g["phi"], "--sigma", g["sigma"] / u["stress_unit"], "--bc", "plate",
             "--length", g["gap"] / u["length_unit"], "--plate-mass", g["wall_mass_per_length"] / u["plate_mass_unit"]]
     fits = {}
-    for law in ("law", "own_a"):
+    for law in ("law", "own_a"):  # the data's statistics are the same; the Gamma they imply is not
         out = subprocess.run([binary, "fit", "gamma", str(model_file), "--from", "statistics", "--json",
                               *map(str, model_args(law, g["phi"], fit)), *map(str, cell), "--points", str(POINTS),
                               "--gamma-min", "1e-3", "--gamma-max", "0.3", "--scan-points", "9"],
@@ -221,14 +233,20 @@ def figure(data, result):
     names = list(result["runs"])
     fig, axes = plt.subplots(2, 1, figsize=(8.5, 8.5))
     ax = axes[0]
-    for name in names:
+    for i, name in enumerate(names):
         s = read_csv(data / f"rate_{name}.csv")
-        ax.plot(s["t"], s["mean_gdot"], lw=0.7, label=name.replace("osc_", ""))
+        ax.plot(s["t"], s["mean_gdot"], lw=0.7, color=f"C{i}", label=name.replace("osc_", ""))
+        for law, style in (("law", "--"), ("own_a", ":")):
+            row = result["runs"][name]["model"]["laws"][law][1]
+            if row.get("mean_gdot_dem", 0) > 0:
+                ax.axhline(row["mean_gdot_dem"], color=f"C{i}", ls=style, lw=0.8)
+        ax.axvline(result["runs"][name]["dem"]["t_start"], color=f"C{i}", lw=0.5, alpha=0.5)
     ax.set_yscale("log")
     ax.set_xlabel("t (DEM units)")
     ax.set_ylabel(r"$\dot\gamma$ = wall velocity / L")
     ax.legend(fontsize=7)
-    ax.set_title("DEM, wall-driven stress control (rate: means over 10 time units)", fontsize=9)
+    ax.set_title("DEM, wall-driven stress control (means over 10 time units); model's mean rate: "
+                 "fit B's law (--), own a (:); thin: start of the analysed window", fontsize=8)
     ax = axes[1]
     for i, name in enumerate(names):
         r = result["runs"][name]
@@ -237,7 +255,7 @@ def figure(data, result):
         if path.is_file():
             sp = read_csv(path)
             ax.loglog(sp["omega"], sp["c"], color=color, lw=0.9, label=f"DEM {name.replace('osc_', '')}")
-        for law, style in (("law", "--"), ("own_a", ":")):
+        for law, style in (("law", "--"), ("own_a", ":"), ("matched_a", "-.")):
             row = r["model"]["laws"][law][1]
             path = data / f"spectrum_model_{law}_{name}.csv"
             if path.is_file() and row.get("oscillating"):  # a steady model's spectrum is rounding noise
@@ -251,7 +269,7 @@ def figure(data, result):
     ax.set_xlabel(r"$\omega$ (DEM units)")
     ax.set_ylabel(r"$C(\omega)$ (Welch)")
     ax.legend(fontsize=6, ncol=2)
-    ax.set_title("spectra: DEM (solid), model with fit B's law (--) and own a (:); "
+    ax.set_title("spectra: DEM (solid), model with fit B's law (--), own a (:), a matched to the DEM rate (-.); "
                  "shaded: model's peak over Gamma +- err", fontsize=8)
     fig.tight_layout()
     fig.savefig(data / "oscillation.png", dpi=90)
@@ -279,8 +297,9 @@ def main():
         tmp = Path(t)
         for name, g in geometry.items():
             g["name"] = name
-            result["runs"][name] = dict(geometry=g, dem=dem_analysis(binary, rc, fit, name, g, args.data, gl, tmp),
-                                        model=model_prediction(binary, rc, fit, g, gammas, args.data, tmp))
+            dem = dem_analysis(binary, rc, fit, name, g, args.data, gl, tmp)
+            result["runs"][name] = dict(geometry=g, dem=dem, model=model_prediction(
+                binary, rc, fit, g, gammas, args.data, tmp, dem["mean_gdot"]))
             print(f"{name}: done", file=sys.stderr)
     (args.data / "oscillation.json").write_text(json.dumps(result, indent=1, default=float) + "\n")
     figure(args.data, result)

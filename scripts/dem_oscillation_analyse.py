@@ -12,7 +12,8 @@ box, top-wall mass per length M, density rho = N/(Lx Ly)); without RUNS the ship
 alone are analysed.
 
 Per run, in DEM units (the model's units only inside the model commands):
-- the DEM: the Welch spectrum of gdot(t) after the transient (`rheochaos spectrum`), and the
+- the DEM: the Welch spectrum of gdot(t) after the transient (`rheochaos spectrum`, each
+  segment linearly detrended: the rate still drifts slowly), and the
   batch statistics of the same window — mean, std and the dominant frequency with its error
   over 4 blocks, reported only where every block has its peak there
   (analysis::series_statistics, through `fit gamma --from statistics` on the series converted
@@ -65,13 +66,14 @@ def cli(binary, *args):
     return json.loads(out.stdout)
 
 
-def write_table(path, columns, header):
+def write_table(path, columns, header, digits=6):
     names = list(columns)
+    fmt = [f"{{:.{12 if n == 't' else digits}g}}" for n in names]
     with open(path, "w") as f:
         f.write("".join(f"# {h}\n" for h in header))
         f.write(",".join(names) + "\n")
         for row in zip(*(columns[n] for n in names)):
-            f.write(",".join(f"{v:.6g}" for v in row) + "\n")
+            f.write(",".join(f.format(v) for f, v in zip(fmt, row)) + "\n")
 
 
 def collect(runs, data):
@@ -140,8 +142,9 @@ def model_prediction(binary, rc, fit, g, gammas, data, tmp, dem_rate):
                                             if st.get("onset_frequency") else None),
                        gdot_stationary_dem=(st["gdot"] * u["rate_unit"] if st.get("gdot") is not None else None))
             d = tmp / f"{law}_{gamma}"
+            initial = "jammed" if st["state"] == "jammed" else "flow"  # the model's stable state there
             run = cli(binary, "integrate", *m, *cell, "--gamma", gamma, "--t-end", MODEL_T_END, "--points", POINTS,
-                      "--output-interval", 0.1, "--field-every", 0, "--initial", "flow", "--output", d, "--force")
+                      "--output-interval", 0.1, "--field-every", 0, "--initial", initial, "--output", d, "--force")
             if run["status"] != "completed":
                 row.update(run_status=run["status"])
             else:
@@ -149,7 +152,7 @@ def model_prediction(binary, rc, fit, g, gammas, data, tmp, dem_rate):
                 ts = read_csv(d / "time_series.csv")
                 keep = ts["t"] > MODEL_TRANSIENT
                 mean, std = float(ts["mean_gdot"][keep].mean()), float(ts["mean_gdot"][keep].std())
-                row.update(oscillating=bool(std > 1e-3 * abs(mean)),
+                row.update(oscillating=bool(std > max(1e-3 * abs(mean), 1e-9)),
                            mean_gdot_dem=mean * u["rate_unit"],
                            std_gdot_dem=float(ts["mean_gdot"][keep].std()) * u["rate_unit"],
                            omega_peak_dem=(sp["omega_peak"] / u["time_unit"] if sp.get("omega_peak") else None),
@@ -161,7 +164,7 @@ def model_prediction(binary, rc, fit, g, gammas, data, tmp, dem_rate):
                                    tmp / f"sp_{law}", data / f"spectrum_model_{law}_{g['name']}.csv")
             if gamma == gammas[1]:
                 cl = cli(binary, "classify", *m, *cell, "--gamma", gamma, "--points", POINTS, "--t-max", 1000,
-                         "--t-min", 500)
+                         "--t-min", 500, "--initial", initial)
                 row.update(classify=cl["class"], classify_omega_dem=(cl["omega_peak"] / u["time_unit"]
                                                                      if cl.get("omega_peak") else None))
             rows.append(row)
@@ -178,6 +181,35 @@ def spectrum_table(binary, path, t_min, time_unit, rate_unit, out, table):
                 [f"Welch spectrum of {path.parent.name} in DEM units (rheochaos spectrum --method welch)"])
 
 
+def block_peaks(binary, t, x, omega0, blocks, tmp, tag):
+    """The periodogram peak of each of BLOCKS consecutive blocks within [omega0/2, 2 omega0]
+    (`rheochaos spectrum`, Hann, linear detrend: its refined peak where it lists one there, else
+    the grid's maximum in the band): shared when every block's lies within its
+    resolution 2 pi/T_block of omega0; the error is their spread / sqrt(blocks), at least 0.02
+    of the window's resolution (as analysis::series_statistics)."""
+    n = len(t) // blocks
+    found = []
+    for b in range(blocks):
+        f = tmp / f"block_{tag}_{b}.csv"
+        write_table(f, dict(t=t[b * n:(b + 1) * n], x=x[b * n:(b + 1) * n]), [f"block {b}"], digits=10)
+        j = cli(binary, "spectrum", f, "--column", "x", "--detrend", "linear", "--output", tmp / f"block_{tag}_{b}")
+        peaks = [q for q in j.get("peaks") or [] if omega0 / 2 <= q["omega"] <= 2 * omega0]
+        if peaks:  # the library's refined peak (prominence >= 10 over the background)
+            found.append(float(max(peaks, key=lambda q: q["c"])["omega"]))
+            continue
+        sp = read_csv(tmp / f"block_{tag}_{b}" / "spectrum.csv")  # else the grid's maximum in the band
+        band = (sp["omega"] >= omega0 / 2) & (sp["omega"] <= 2 * omega0)
+        if band.any():
+            found.append(float(sp["omega"][band][np.argmax(sp["c"][band])]))
+    resolution = 2 * math.pi / (t[n - 1] - t[0])
+    omegas = np.array(found)
+    shared = len(found) == blocks and bool(np.all(np.abs(omegas - omega0) <= resolution))
+    floor = 0.02 * 2 * math.pi / (t[-1] - t[0])
+    err = max(float(omegas.std(ddof=1)) / math.sqrt(blocks), floor) if len(found) > 1 else None
+    return dict(omega_window=omega0, block_omegas=found, block_resolution=resolution, shared=shared,
+                omega_mean=float(omegas.mean()) if found else None, omega_err=err)
+
+
 def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
     path = data / f"rate_{name}.csv"
     s = read_csv(path)
@@ -188,19 +220,31 @@ def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
     if keep.sum() < 200:
         res["why"] = "too short after the transient for spectra"
         return res
-    sp = cli(binary, "spectrum", path, "--t-min", t_start, "--method", "welch", "--output", tmp / f"dem_{name}")
+    sp = cli(binary, "spectrum", path, "--t-min", t_start, "--method", "welch", "--detrend", "linear",
+             "--output", tmp / f"dem_{name}")
     res["welch"] = {k: sp.get(k) for k in ("omega_peak", "fundamental", "peaks", "background", "resolution",
                                           "segments", "sampling_warning")}
     res["welch"]["peaks"] = (sp.get("peaks") or [])[:5]
     w = read_csv(tmp / f"dem_{name}" / "spectrum.csv")
     pos = w["omega"] > 0
-    write_table(data / f"spectrum_dem_{name}.csv", dict(omega=w["omega"][pos], c=w["c"][pos]),
-                [f"Welch spectrum of rate_{name}.csv after t = {t_start:g} (rheochaos spectrum --method welch)"])
+    sx = cli(binary, "spectrum", path, "--column", "sigma_xy", "--t-min", t_start, "--method", "welch",
+             "--detrend", "linear", "--output", tmp / f"dem_sxy_{name}")
+    ws = read_csv(tmp / f"dem_sxy_{name}" / "spectrum.csv")
+    write_table(data / f"spectrum_dem_{name}.csv", dict(omega=w["omega"][pos], c=w["c"][pos], c_sigma_xy=ws["c"][pos]),
+                [f"Welch spectra of rate_{name}.csv (mean_gdot: c, sigma_xy: c_sigma_xy) after t = {t_start:g}",
+                 "(rheochaos spectrum --method welch --detrend linear)"])
+    res["welch_sigma_xy"] = {k: sx.get(k) for k in ("omega_peak", "resolution", "segments")}
+    res["welch_sigma_xy"]["peaks"] = (sx.get("peaks") or [])[:5]
+    res["blocks"] = {}
+    for column, spec in (("mean_gdot", sp), ("sigma_xy", sx)):
+        if spec.get("omega_peak"):
+            res["blocks"][column] = block_peaks(binary, s["t"][keep], s[column][keep], spec["omega_peak"], 4, tmp,
+                                                f"{name}_{column}")
     # batch statistics (series_statistics via fit gamma --from statistics), in model units
     u = rc.model_units(fit["b"], fit["c"], density=g["density"])
     model_file = tmp / f"model_units_{name}.csv"
     write_table(model_file, dict(t=s["t"][keep] / u["time_unit"], mean_gdot=s["mean_gdot"][keep] / u["rate_unit"]),
-                [f"{name} in model units"])
+                [f"{name} in model units"], digits=12)
     cell = ["--phi", g["phi"], "--sigma", g["sigma"] / u["stress_unit"], "--bc", "plate",
             "--length", g["gap"] / u["length_unit"], "--plate-mass", g["wall_mass_per_length"] / u["plate_mass_unit"]]
     fits = {}
@@ -238,7 +282,7 @@ def figure(data, result):
         ax.plot(s["t"], s["mean_gdot"], lw=0.7, color=f"C{i}", label=name.replace("osc_", ""))
         for law, style in (("law", "--"), ("own_a", ":")):
             row = result["runs"][name]["model"]["laws"][law][1]
-            if row.get("mean_gdot_dem", 0) > 0:
+            if row.get("mean_gdot_dem", 0) > 1e-9:
                 ax.axhline(row["mean_gdot_dem"], color=f"C{i}", ls=style, lw=0.8)
         ax.axvline(result["runs"][name]["dem"]["t_start"], color=f"C{i}", lw=0.5, alpha=0.5)
     ax.set_yscale("log")
@@ -255,6 +299,8 @@ def figure(data, result):
         if path.is_file():
             sp = read_csv(path)
             ax.loglog(sp["omega"], sp["c"], color=color, lw=0.9, label=f"DEM {name.replace('osc_', '')}")
+            ax.loglog(sp["omega"], sp["c_sigma_xy"] * 1e-4, color=color, lw=0.6, alpha=0.6,
+                      label=r"DEM $\sigma_{xy}$ ($\times 10^{-4}$)")
         for law, style in (("law", "--"), ("own_a", ":"), ("matched_a", "-.")):
             row = r["model"]["laws"][law][1]
             path = data / f"spectrum_model_{law}_{name}.csv"

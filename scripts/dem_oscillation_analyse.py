@@ -28,7 +28,8 @@ Per run, in DEM units (the model's units only inside the model commands):
   `rheochaos stability` (regime, k_c, onset frequency, critical length), `rheochaos integrate`
   plus `rheochaos spectrum` (mean, std, dominant frequency of the run) and `rheochaos
   classify` at the central Gamma (the class).
-Writes DATA/oscillation.json and DATA/oscillation.png.
+Writes DATA/oscillation.json, DATA/oscillation.txt (the comparison table; model frequencies at
+Gamma and, in brackets, at its lower and upper 1-sigma ends) and DATA/oscillation.png.
 """
 import argparse
 import csv
@@ -275,8 +276,10 @@ def figure(data, result):
     import matplotlib.pyplot as plt
 
     names = list(result["runs"])
-    fig, axes = plt.subplots(2, 1, figsize=(8.5, 8.5))
-    ax = axes[0]
+    rows = (len(names) + 1) // 2
+    fig = plt.figure(figsize=(10, 4 + 3.2 * rows))
+    grid = fig.add_gridspec(1 + rows, 2, height_ratios=[1.3] + [1] * rows)
+    ax = fig.add_subplot(grid[0, :])
     for i, name in enumerate(names):
         s = read_csv(data / f"rate_{name}.csv")
         ax.plot(s["t"], s["mean_gdot"], lw=0.7, color=f"C{i}", label=name.replace("osc_", ""))
@@ -291,34 +294,70 @@ def figure(data, result):
     ax.legend(fontsize=7)
     ax.set_title("DEM, wall-driven stress control (means over 10 time units); model's mean rate: "
                  "fit B's law (--), own a (:); thin: start of the analysed window", fontsize=8)
-    ax = axes[1]
     for i, name in enumerate(names):
+        ax = fig.add_subplot(grid[1 + i // 2, i % 2])
         r = result["runs"][name]
         color = f"C{i}"
         path = data / f"spectrum_dem_{name}.csv"
         if path.is_file():
             sp = read_csv(path)
-            ax.loglog(sp["omega"], sp["c"], color=color, lw=0.9, label=f"DEM {name.replace('osc_', '')}")
-            ax.loglog(sp["omega"], sp["c_sigma_xy"] * 1e-4, color=color, lw=0.6, alpha=0.6,
-                      label=r"DEM $\sigma_{xy}$ ($\times 10^{-4}$)")
-        for law, style in (("law", "--"), ("own_a", ":"), ("matched_a", "-.")):
-            row = r["model"]["laws"][law][1]
+            var = r["dem"]["std_gdot"] ** 2
+            ax.loglog(sp["omega"], sp["c"] / var, color=color, lw=1.0, label=r"DEM $\dot\gamma$")
+            ax.loglog(sp["omega"], sp["c_sigma_xy"] / np.trapz(sp["c_sigma_xy"], sp["omega"]) * math.pi,
+                      color="k", lw=0.6, alpha=0.6, label=r"DEM $\sigma_{xy}$")
+        for law, style, c2 in (("law", "--", "C7"), ("own_a", ":", "C3"), ("matched_a", "-.", "C2")):
+            rows_ = r["model"]["laws"][law]
+            row = rows_[1]
             path = data / f"spectrum_model_{law}_{name}.csv"
             if path.is_file() and row.get("oscillating"):  # a steady model's spectrum is rounding noise
                 msp = read_csv(path)
-                ax.loglog(msp["omega"], msp["c"], color=color, lw=0.8, ls=style, alpha=0.8,
+                ax.loglog(msp["omega"], msp["c"] / row["std_gdot_dem"] ** 2, color=c2, lw=0.8, ls=style,
                           label=f"model ({law}), {row.get('classify')}")
-            lo, hi = [x.get("omega_peak_dem") for x in (r["model"]["laws"][law][0], r["model"]["laws"][law][2])]
-            if row.get("omega_peak_dem"):
-                ax.axvspan(min(v for v in (lo, hi, row["omega_peak_dem"]) if v),
-                           max(v for v in (lo, hi, row["omega_peak_dem"]) if v), color=color, alpha=0.12)
-    ax.set_xlabel(r"$\omega$ (DEM units)")
-    ax.set_ylabel(r"$C(\omega)$ (Welch)")
-    ax.legend(fontsize=6, ncol=2)
-    ax.set_title("spectra: DEM (solid), model with fit B's law (--), own a (:), a matched to the DEM rate (-.); "
-                 "shaded: model's peak over Gamma +- err", fontsize=8)
+            om = [x.get("omega_peak_dem") for x in rows_ if x.get("omega_peak_dem")]
+            if row.get("omega_peak_dem") and om:
+                ax.axvspan(min(om), max(om), color=c2, alpha=0.25)
+        b = r["dem"].get("blocks", {}).get("mean_gdot")
+        if b and b.get("omega_err"):
+            ax.axvspan(b["omega_mean"] - b["omega_err"], b["omega_mean"] + b["omega_err"], color=color, alpha=0.2)
+        ax.set_ylim(1e-2, 1e6)
+        ax.set_xlim(1e-4, 0.4)
+        ax.set_xlabel(r"$\omega$ (DEM units)")
+        ax.set_ylabel(r"$C(\omega)$ / variance")
+        ax.set_title(name.replace("osc_", "") + ": " + ", ".join(
+            f"{law} {r['model']['laws'][law][1]['regime']}" for law in LAWS), fontsize=6)
+        ax.legend(fontsize=6)
+    fig.suptitle("DEM vs model (same cell, Gamma = 0.0110 +- 0.0013): shaded = model's peak over Gamma +- err, "
+                 "DEM block mean +- err", fontsize=8)
     fig.tight_layout()
-    fig.savefig(data / "oscillation.png", dpi=90)
+    fig.savefig(data / "oscillation.png", dpi=80)
+
+
+def fmt(x, digits=2):
+    return "—" if x is None else f"{x:.{digits}e}"
+
+
+def summary(result):
+    """The comparison as a Markdown table (oscillation.txt)."""
+    lines = ["| run (φ, σ, N, t) | DEM ⟨γ̇⟩, std (window) | DEM Welch peak ω (γ̇; σ_xy) | blocks: ω ± err (shared?) |"
+             " model, fit B's law | model, own a | model, a matched to the DEM's ⟨γ̇⟩ |",
+             "|---|---|---|---|---|---|---|"]
+    for name, r in result["runs"].items():
+        g, d, m = r["geometry"], r["dem"], r["model"]
+        w, ws, b = d.get("welch", {}), d.get("welch_sigma_xy", {}), d.get("blocks", {}).get("mean_gdot")
+        blocks = "—" if not b else f"{fmt(b['omega_mean'])} ± {fmt(b['omega_err'], 1)} ({'yes' if b['shared'] else 'no'})"
+        cells = []
+        for law in LAWS:
+            rows = m["laws"][law]
+            mid = rows[1]
+            text = f"{mid['regime']}, {mid.get('classify')}, ⟨γ̇⟩ {fmt(mid.get('mean_gdot_dem'))}"
+            om = [x.get("omega_peak_dem") for x in rows]
+            if mid.get("omega_peak_dem"):
+                text += f", ω {fmt(om[1])} [{fmt(om[0])}, {fmt(om[2])}]"
+            cells.append(text)
+        lines.append(f"| {g['phi']}, {g['sigma']:g}, {g['particles']}, {g['t_end']:.0f} | {fmt(d['mean_gdot'])}, "
+                     f"{fmt(d['std_gdot'])} ({d['t_start']:.0f}–{d['t_end']:.0f}) | {fmt(w.get('omega_peak'))}; "
+                     f"{fmt(ws.get('omega_peak'))} | {blocks} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def main():
@@ -348,6 +387,7 @@ def main():
                 binary, rc, fit, g, gammas, args.data, tmp, dem["mean_gdot"]))
             print(f"{name}: done", file=sys.stderr)
     (args.data / "oscillation.json").write_text(json.dumps(result, indent=1, default=float) + "\n")
+    (args.data / "oscillation.txt").write_text(summary(result))
     figure(args.data, result)
 
 

@@ -47,6 +47,8 @@ runs)
   run "$out" 32000 0.80 0.00015 50000 "$bin"
   run "$out" 32000 0.80 0.003 20000 "$bin"
   run "$out" 32000 0.80 0.00045 20000 "$bin"
+  # then the first one extended (bit for bit from its checkpoint) for more periods of its peak
+  run "$out" 32000 0.80 0.00015 80000 "$bin"
   # phi = 0.798 (between the law's phi_c and phi_sigma; the paper's path 1): stopped at t = 5809
   # after it had flowed steadily for 3000 time units (extend with `run` and a later T_END)
   ;;

@@ -84,8 +84,9 @@ def collect(runs, data):
     geometry = {}
     for d in sorted(runs.glob("osc_phi*_N*_sigma*")):
         done = runs / f"{d.name}.json"
-        if not (d / "checkpoint.h5").is_file() or not done.is_file() or not done.read_text().strip():
-            continue  # not started, or still running
+        if (not (d / "checkpoint.h5").is_file() or not done.is_file() or not done.read_text().strip()
+                or (d / "time_series.csv").stat().st_mtime > done.stat().st_mtime + 5):
+            continue  # not started, or (still) running: its .json is written at the end
         s = read_csv(d / "time_series.csv")
         n = len(s["t"]) // AVERAGE * AVERAGE
         cols = {k: s[k][:n].reshape(-1, AVERAGE).mean(axis=1)

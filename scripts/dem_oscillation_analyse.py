@@ -238,10 +238,15 @@ def dem_analysis(binary, rc, fit, name, g, data, gamma, tmp):
     res["welch_sigma_xy"] = {k: sx.get(k) for k in ("omega_peak", "resolution", "segments")}
     res["welch_sigma_xy"]["peaks"] = (sx.get("peaks") or [])[:5]
     res["blocks"] = {}
-    for column, spec in (("mean_gdot", sp), ("sigma_xy", sx)):
-        if spec.get("omega_peak"):
-            res["blocks"][column] = block_peaks(binary, s["t"][keep], s[column][keep], spec["omega_peak"], 4, tmp,
-                                                f"{name}_{column}")
+    for column, spec, table in (("mean_gdot", sp, w), ("sigma_xy", sx, ws)):
+        # the listed peak (prominence >= 10 over the fitted background), else the Welch maximum
+        # (a broad maximum at the background's knee is no listed peak but may still be shared)
+        top = int(np.argmax(table["c"][pos]))
+        if not spec.get("omega_peak") and top <= 1:
+            continue  # the spectrum falls from its lowest frequencies: no maximum to test
+        omega0 = spec.get("omega_peak") or float(table["omega"][pos][top])
+        res["blocks"][column] = block_peaks(binary, s["t"][keep], s[column][keep], omega0, 4, tmp, f"{name}_{column}")
+        res["blocks"][column]["listed_peak"] = bool(spec.get("omega_peak"))
     # batch statistics (series_statistics via fit gamma --from statistics), in model units
     u = rc.model_units(fit["b"], fit["c"], density=g["density"])
     model_file = tmp / f"model_units_{name}.csv"
@@ -317,8 +322,8 @@ def figure(data, result):
             om = [x.get("omega_peak_dem") for x in rows_ if x.get("omega_peak_dem")]
             if row.get("omega_peak_dem") and om:
                 ax.axvspan(min(om), max(om), color=c2, alpha=0.25)
-        b = r["dem"].get("blocks", {}).get("mean_gdot")
-        if b and b.get("omega_err"):
+        b = r["dem"].get("blocks", {}).get("sigma_xy") or {}
+        if b.get("omega_err") and b.get("omega_mean"):
             ax.axvspan(b["omega_mean"] - b["omega_err"], b["omega_mean"] + b["omega_err"], color=color, alpha=0.2)
         ax.set_ylim(1e-2, 1e6)
         ax.set_xlim(1e-4, 0.4)
@@ -339,13 +344,16 @@ def fmt(x, digits=2):
 
 def summary(result):
     """The comparison as a Markdown table (oscillation.txt)."""
-    lines = ["| run (φ, σ, N, t) | DEM ⟨γ̇⟩, std (window) | DEM Welch peak ω (γ̇; σ_xy) | blocks: ω ± err (shared?) |"
+    lines = ["| run (φ, σ, N, t) | DEM ⟨γ̇⟩, std (window) | DEM Welch peak ω (γ̇; σ_xy) | blocks: ω ± err (γ̇; σ_xy) |"
              " model, fit B's law | model, own a | model, a matched to the DEM's ⟨γ̇⟩ |",
              "|---|---|---|---|---|---|---|"]
     for name, r in result["runs"].items():
         g, d, m = r["geometry"], r["dem"], r["model"]
-        w, ws, b = d.get("welch", {}), d.get("welch_sigma_xy", {}), d.get("blocks", {}).get("mean_gdot")
-        blocks = "—" if not b else f"{fmt(b['omega_mean'])} ± {fmt(b['omega_err'], 1)} ({'yes' if b['shared'] else 'no'})"
+        w, ws, bl = d.get("welch", {}), d.get("welch_sigma_xy", {}), d.get("blocks", {})
+        blocks = "; ".join(
+            f"{fmt(b['omega_mean'])} ± {fmt(b['omega_err'], 1)} ({'shared' if b['shared'] else 'not shared'}"
+            f"{'' if b['listed_peak'] else ', around the maximum ' + fmt(b['omega_window'])})"
+            for b in (bl.get("mean_gdot"), bl.get("sigma_xy")) if b) or "—"
         cells = []
         for law in LAWS:
             rows = m["laws"][law]

@@ -283,8 +283,8 @@ def figure(data, result):
 
     names = list(result["runs"])
     rows = (len(names) + 1) // 2
-    fig = plt.figure(figsize=(10, 4 + 3.2 * rows))
-    grid = fig.add_gridspec(1 + rows, 2, height_ratios=[1.3] + [1] * rows)
+    fig = plt.figure(figsize=(10, 6 + 3.2 * rows))
+    grid = fig.add_gridspec(2 + rows, 2, height_ratios=[1.3, 0.8] + [1] * rows)
     ax = fig.add_subplot(grid[0, :])
     for i, name in enumerate(names):
         s = read_csv(data / f"rate_{name}.csv")
@@ -300,8 +300,19 @@ def figure(data, result):
     ax.legend(fontsize=7)
     ax.set_title("DEM, wall-driven stress control (means over 10 time units); model's mean rate: "
                  "fit B's law (--), own a (:); thin: start of the analysed window", fontsize=8)
+    ax = fig.add_subplot(grid[1, :])
     for i, name in enumerate(names):
-        ax = fig.add_subplot(grid[1 + i // 2, i % 2])
+        if result["runs"][name]["geometry"]["t_end"] > 40000:  # the long run's bulk stress
+            s = read_csv(data / f"rate_{name}.csv")
+            keep = s["t"] > result["runs"][name]["dem"]["t_start"] - 10000
+            ax.plot(s["t"][keep], s["sigma_xy"][keep], lw=0.6, color=f"C{i}", label=name.replace("osc_", ""))
+            ax.axhline(result["runs"][name]["geometry"]["sigma"], color=f"C{i}", ls="--", lw=0.6)
+    ax.set_xlabel("t (DEM units)")
+    ax.set_ylabel(r"bulk $\sigma_{xy}$")
+    ax.legend(fontsize=7)
+    ax.set_title(r"the long run's bulk $\sigma_{xy}$ (--: $\sigma_0$)", fontsize=8)
+    for i, name in enumerate(names):
+        ax = fig.add_subplot(grid[2 + i // 2, i % 2])
         r = result["runs"][name]
         color = f"C{i}"
         path = data / f"spectrum_dem_{name}.csv"

@@ -49,8 +49,11 @@ runs)
   run "$out" 32000 0.80 0.00045 20000 "$bin"
   # then the first one extended (bit for bit from its checkpoint) for more periods of its peak
   run "$out" 32000 0.80 0.00015 80000 "$bin"
-  # phi = 0.798 (between the law's phi_c and phi_sigma; the paper's path 1): stopped at t = 5809
-  # after it had flowed steadily for 3000 time units (extend with `run` and a later T_END)
+  # the same at half the size (gap 0.71x): does the DEM's period scale with the cell?
+  run "$out" 16000 0.80 0.00015 30000 "$bin"
+  # phi = 0.798 (between the law's phi_c and phi_sigma; the paper's path 1), inside the law's
+  # time-dependent window: stopped (SIGINT) at t = 5809, resumed and stopped again at 6849
+  # (extend with `run OUT 32000 0.798 0.00045 T_END`)
   ;;
 analyse)
   data=${2:?data directory}; out=${3:?run directory}; bin=${4:-build/bin/rheochaos}

@@ -345,7 +345,7 @@ def figure(data, result):
         ax.legend(fontsize=6)
     fig.suptitle("DEM vs model (same cell, Gamma = 0.0110 +- 0.0013): shaded = model's peak over Gamma +- err, "
                  "DEM block mean +- err", fontsize=8)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0, 1, 0.985))
     fig.savefig(data / "oscillation.png", dpi=80)
 
 

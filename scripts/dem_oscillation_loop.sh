@@ -51,6 +51,7 @@ runs)
   run "$out" 32000 0.80 0.00015 80000 "$bin"
   # the same at half the size (gap 0.71x): does the DEM's period scale with the cell?
   run "$out" 16000 0.80 0.00015 30000 "$bin"
+  run "$out" 16000 0.80 0.00015 50000 "$bin"
   # phi = 0.798 (between the law's phi_c and phi_sigma; the paper's path 1), inside the law's
   # time-dependent window: stopped (SIGINT) at t = 5809, resumed and stopped again at 6849
   # (extend with `run OUT 32000 0.798 0.00045 T_END`)

@@ -34,7 +34,7 @@ CASES = {
     "chaotic16": (dict(phi=0.7993333, sigma=0.2511886, points=16), 200.0, 499.9, 200),
 }
 FIELDS = ["seed", "fit_seed", "gamma", "gamma_err", "pull", "chi2_dof", "converged", "rugged", "smoothed", "integrations",
-          "statistics", "cpu_s"]
+          "statistics", "cpu_s", "model_variance_ratio", "interval_narrowing"]
 
 
 def round_trip(case, seed, fit_seed, frequency="peak", blocks=8, correlated=True):
@@ -52,7 +52,8 @@ def round_trip(case, seed, fit_seed, frequency="peak", blocks=8, correlated=True
     terms = "; ".join(f"{s['name']} {s['data']:.5g}/{s['model']:.5g} ({s['pull']:+.2f})" for s in fit["statistics"])
     return dict(seed=seed, fit_seed=fit_seed, gamma=fit["gamma"], gamma_err=fit["gamma_err"], pull=pull, chi2_dof=fit["chi2_dof"],
                 converged=fit["converged"], rugged=fit["rugged"], smoothed=fit["smoothed"],
-                integrations=fit["integrations"], statistics=terms, cpu_s=time.process_time() - start)
+                integrations=fit["integrations"], statistics=terms, cpu_s=time.process_time() - start,
+                model_variance_ratio=fit.get("model_variance_ratio"), interval_narrowing=fit.get("interval_narrowing"))
 
 
 def done_seeds(path):

@@ -37,14 +37,9 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
   const base::BlockAverage variance = base::block_average(squares, settings.blocks);
   s.std = std::sqrt(variance.mean);
   s.std_err = s.std > 0.0 ? variance.error / (2.0 * s.std) : 0.0;
+  s.block_mean = mean.block_means;
+  for (double v : variance.block_means) s.block_std.push_back(s.std > 0.0 ? s.std + (v - variance.mean) / (2.0 * s.std) : 0.0);
   const std::size_t length = n / settings.blocks;  // as base::block_average cuts them
-  for (std::size_t b = 0; b < settings.blocks; ++b) {
-    double sum = 0.0, squared = 0.0;
-    for (std::size_t i = b * length; i < (b + 1) * length; ++i) sum += x[i], squared += squares[i];
-    s.block_mean.push_back(sum / static_cast<double>(length));
-    const double v = squared / static_cast<double>(length);
-    s.block_std.push_back(s.std > 0.0 ? s.std + (v - variance.mean) / (2.0 * s.std) : 0.0);
-  }
 
   const SpectrumReport whole = analyse_spectrum(x, dt, settings.spectrum);
   s.sampling_warning = whole.sampling.warning;

@@ -71,6 +71,7 @@ BlockAverage block_average(std::span<const double> samples, std::size_t blocks) 
     RunningStatistics block;
     for (std::size_t k = 0; k < per; ++k) block.add(samples[b * per + k]);
     means.add(block.mean());
+    out.block_means.push_back(block.mean());
   }
   out.blocks = blocks;
   out.error = std::sqrt(means.sample_variance() / static_cast<double>(blocks));

@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
-#include <optional>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include "rheochaos/analysis/uniform_series.hpp"
-#include "rheochaos/fit/statistics_chi2.hpp"
 #include "rheochaos/base/validation.hpp"
-#include "rheochaos/numerics/roots.hpp"
+#include "rheochaos/fit/statistics_chi2.hpp"
 #include "rheochaos/pde/integrator.hpp"
 
 namespace rheochaos::fit {

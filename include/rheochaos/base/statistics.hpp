@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace rheochaos::base {
 
@@ -43,6 +44,7 @@ struct BlockAverage {
   double error = 0.0;  // NaN when it cannot be estimated; then `why` says so
   std::size_t blocks = 0;
   std::size_t samples = 0;
+  std::vector<double> block_means;  // one per block (empty when error is NaN)
   std::optional<std::string> why;  // e.g. "3 samples are fewer than the 10 blocks"
 };
 [[nodiscard]] BlockAverage block_average(std::span<const double> samples, std::size_t blocks);

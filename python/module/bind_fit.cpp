@@ -180,7 +180,7 @@ void bind_fit(py::module_& m) {
       [](const model::ModelSpec& model, const RunSpec& spec, std::optional<std::string> file,
          std::optional<InputArray> t, std::optional<InputArray> gdot, double t_start, double transient,
          double gamma_min, double gamma_max, int scan_points, const std::string& frequency, std::size_t blocks, bool correlated,
-         const std::string& format) {
+         double omega_min, double omega_max, const std::string& format) {
         fit::StressRunExperiment e;
         e.run = to_run(model, spec);
         e.transient = transient;
@@ -204,6 +204,8 @@ void bind_fit(py::module_& m) {
         settings.frequency = fit::frequency_statistic_from_name(frequency);
         settings.statistics.blocks = blocks;
         settings.correlated = correlated;
+        settings.statistics.omega_min = omega_min;
+        settings.statistics.omega_max = omega_max;
         std::optional<fit::GammaStatisticsFit> r;
         {
           py::gil_scoped_release release;
@@ -213,7 +215,7 @@ void bind_fit(py::module_& m) {
       },
       py::arg("model"), py::arg("run"), py::arg("file"), py::arg("t"), py::arg("gdot"), py::arg("t_start"),
       py::arg("transient"), py::arg("gamma_min"), py::arg("gamma_max"), py::arg("scan_points"), py::arg("frequency"), py::arg("blocks"), py::arg("correlated"),
-      py::arg("format"));
+      py::arg("omega_min"), py::arg("omega_max"), py::arg("format"));
 }
 
 }  // namespace rheochaos::python

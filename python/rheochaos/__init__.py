@@ -493,16 +493,19 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
                          transient: float = 100.0, phi: float = 0.7975, bc: str = "walls", length: float = 10.0,
                          points: int = 65, plate_mass: float = 1.0, seed: int = 1, gamma_min: float = 1e-4,
                          gamma_max: float = 1.0, scan_points: int = 13, frequency: str = "peak", blocks: int = 8,
-                         correlated: bool = True,
+                         correlated: bool = True, omega_min: float = 0.0, omega_max: float = 0.0,
                          format: str = "auto", **model_kwargs: Any) -> dict:
     """Fits Gamma to the statistics of a stress-controlled run at ``sigma`` (mean and standard
     deviation of the mean strain rate, and a frequency of its spectrum: ``frequency`` "peak",
     the largest peak, "centroid", the spectral centroid — continuous, for chaotic runs — or
     "none"; ``blocks``: the batch-means blocks of their errors; ``correlated``: chi2 with the
-    statistics' joint block covariance, False: as independent), as
+    statistics' joint block covariance, False: as independent; ``omega_min``, ``omega_max``: the
+    band both frequencies are taken in, 0 for no upper limit — below the collisional noise of
+    particle data), as
     ``rheochaos fit gamma --from statistics --json``: gamma, gamma_err, gamma_at_bound,
     gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, converged, why, integrations,
-    statistics (name, data, data_err, model, model_err, pull), profile_gamma, profile_chi2, dt,
+    statistics (name, data, data_err, model, model_err, pull), omega_min, omega_max (None: no
+    limit), profile_gamma, profile_chi2, dt,
     t, gdot, gdot_model, warnings.
 
     ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled) or a LAMMPS log of
@@ -523,7 +526,7 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
     file = None if data is None else os.fspath(data)
     arrays = [None if a is None else np.ascontiguousarray(a, dtype=float) for a in (t, gdot)]
     result = _core._fit_gamma_statistics(model_spec, spec, file, *arrays, t_start, transient, gamma_min, gamma_max,
-                                         scan_points, frequency, blocks, correlated, format)
+                                         scan_points, frequency, blocks, correlated, omega_min, omega_max, format)
     if not result["converged"]:
         raise FitError("the Gamma fit did not converge: " + result["why"], result)
     return result

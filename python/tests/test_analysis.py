@@ -193,10 +193,12 @@ def test_fit_gamma_statistics_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
     assert py["gamma"] == pytest.approx(1e-3, abs=2 * py["gamma_err"])
     arrays = rheochaos.fit_gamma_statistics(t=run["series"]["t"], gdot=run["series"]["mean_gdot"], **kw)
     assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-6)
-    centroid = rheochaos.fit_gamma_statistics(series, frequency="centroid", **kw)
+    centroid = rheochaos.fit_gamma_statistics(series, frequency="centroid", omega_max=5.0, **kw)
     ref = cli("fit", "gamma", str(series), "--from", "statistics", "--sigma", "0.17", "--points", "32", "--t-step", "100",
-              "--gamma-min", "5e-4", "--gamma-max", "2e-3", "--scan-points", "5", "--frequency", "centroid")
+              "--gamma-min", "5e-4", "--gamma-max", "2e-3", "--scan-points", "5", "--frequency", "centroid",
+              "--omega-max", "5")
     assert_same(*cli_fields(centroid, ref), rel=1e-9)
+    assert centroid["omega_max"] == 5.0 and py["omega_max"] is None
     assert [s["name"] for s in centroid["statistics"]] == ["mean_gdot", "std_gdot", "omega_centroid"]
     independent = rheochaos.fit_gamma_statistics(series, correlated=False, **kw)
     assert independent["chi2"] != py["chi2"]  # the correlations enter chi2
@@ -204,6 +206,8 @@ def test_fit_gamma_statistics_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
         rheochaos.fit_gamma_statistics(series, frequency="median", **kw)
     with pytest.raises(ValueError, match="samples"):
         rheochaos.fit_gamma_statistics(t=np.arange(20.0), gdot=np.ones(20), sigma=0.17)
+    with pytest.raises(ValueError, match="omega_max = -1"):
+        rheochaos.fit_gamma_statistics(series, omega_max=-1.0, **kw)
     with pytest.raises(TypeError):
         rheochaos.fit_gamma_statistics(t=np.arange(20.0), gdot=np.ones(20), sigma=0.17, gamma=0.1)
 

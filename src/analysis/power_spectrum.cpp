@@ -67,8 +67,13 @@ Spectrum power_spectrum(std::span<const double> x, double dt) {
 }
 
 double spectral_centroid(const Spectrum& spectrum) {
+  return spectral_centroid(spectrum, 0.0, std::numeric_limits<double>::infinity());
+}
+
+double spectral_centroid(const Spectrum& spectrum, double omega_min, double omega_max) {
   double moment = 0.0, power = 0.0;
   for (std::size_t j = 1; j < spectrum.density.size(); ++j) {
+    if (spectrum.omega[j] < omega_min || spectrum.omega[j] > omega_max) continue;
     moment += spectrum.omega[j] * spectrum.density[j];
     power += spectrum.density[j];
   }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -10,6 +12,41 @@
 #include "rheochaos/base/validation.hpp"
 
 namespace rheochaos::analysis {
+namespace {
+
+double band_top(const SeriesStatisticsSettings& settings) {
+  return settings.omega_max > 0.0 ? settings.omega_max : std::numeric_limits<double>::infinity();
+}
+
+bool in_band(double omega, const SeriesStatisticsSettings& settings) {
+  return omega >= settings.omega_min && omega <= band_top(settings);
+}
+
+std::optional<double> largest_peak_in_band(const PeakAnalysis& analysis, const SeriesStatisticsSettings& settings) {
+  const Peak* largest = nullptr;
+  for (const Peak& p : analysis.peaks) {
+    if (in_band(p.omega, settings) && (!largest || p.c > largest->c)) largest = &p;
+  }
+  if (!largest) return std::nullopt;
+  return largest->omega;
+}
+
+void validate_band(const SeriesStatisticsSettings& settings) {
+  if (!std::isfinite(settings.omega_min) || settings.omega_min < 0.0) {
+    throw std::invalid_argument("series statistics: band's omega_min = " + base::format_value(settings.omega_min) +
+                                " (need a finite value >= 0)");
+  }
+  if (!std::isfinite(settings.omega_max) || settings.omega_max < 0.0) {
+    throw std::invalid_argument("series statistics: band's omega_max = " + base::format_value(settings.omega_max) +
+                                " (need a finite value >= 0; 0: up to the Nyquist frequency)");
+  }
+  if (settings.omega_max > 0.0 && settings.omega_max <= settings.omega_min) {
+    throw std::invalid_argument("series statistics: band's omega_max = " + base::format_value(settings.omega_max) +
+                                " is not above omega_min = " + base::format_value(settings.omega_min));
+  }
+}
+
+}  // namespace
 
 SeriesStatistics series_statistics(std::span<const double> x, double dt, const SeriesStatisticsSettings& settings) {
   if (settings.blocks < 2 || settings.frequency_blocks < 2) {
@@ -17,6 +54,7 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
                                 std::to_string(settings.frequency_blocks) + " (need at least 2 each for an error)");
   }
   base::require_positive("sample interval", dt);
+  validate_band(settings);
   const std::size_t n = x.size();
   const std::size_t needed = std::max(settings.blocks, settings.frequency_blocks * minimum_spectrum_samples);
   if (n < needed) {
@@ -47,13 +85,16 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
   const auto block_error = [](const base::RunningStatistics& values) {
     return std::sqrt(values.sample_variance() / static_cast<double>(values.count()));
   };
-  s.omega_centroid = spectral_centroid(whole.spectrum);
+  const double top = band_top(settings);
+  s.omega_centroid = spectral_centroid(whole.spectrum, settings.omega_min, top);
   if (length >= minimum_spectrum_samples) {
     base::RunningStatistics centroids;
     for (std::size_t b = 0; b < settings.blocks; ++b) {
       const SpectrumReport part = analyse_spectrum(x.subspan(b * length, length), dt, settings.spectrum);
       if (part.stationary) break;
-      s.block_centroid.push_back(spectral_centroid(part.spectrum));
+      const double centroid = spectral_centroid(part.spectrum, settings.omega_min, top);
+      if (!std::isfinite(centroid)) break;  // no power of the block in the band
+      s.block_centroid.push_back(centroid);
       centroids.add(s.block_centroid.back());
     }
     if (centroids.count() == settings.blocks) {
@@ -63,23 +104,23 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
     }
   }
 
-  if (!whole.peaks.omega_peak) return s;
-  s.omega = whole.peaks.omega_peak;
+  s.omega = largest_peak_in_band(whole.peaks, settings);
+  if (!s.omega) return s;
   s.samples_per_period = 2.0 * std::numbers::pi / (*s.omega * dt);
   const std::size_t per = n / settings.frequency_blocks;
   base::RunningStatistics peaks;
   for (std::size_t b = 0; b < settings.frequency_blocks; ++b) {
     const SpectrumReport part = analyse_spectrum(x.subspan(b * per, per), dt, settings.spectrum);
-    if (part.stationary || part.peaks.peaks.empty()) return s;  // omega_err stays NaN
+    if (part.stationary) return s;  // omega_err stays NaN
     // The block's peak nearest the whole series' (not its largest: that may be a harmonic);
     // farther than the block's resolution, the block does not show it (a noise maximum of the
     // raw periodogram, found anywhere).
-    double nearest = part.peaks.peaks.front().omega;
+    std::optional<double> nearest;
     for (const Peak& p : part.peaks.peaks) {
-      if (std::abs(p.omega - *s.omega) < std::abs(nearest - *s.omega)) nearest = p.omega;
+      if (!nearest || std::abs(p.omega - *s.omega) < std::abs(*nearest - *s.omega)) nearest = p.omega;
     }
-    if (std::abs(nearest - *s.omega) > part.spectrum.resolution) return s;
-    peaks.add(nearest);
+    if (!nearest || std::abs(*nearest - *s.omega) > part.spectrum.resolution) return s;
+    peaks.add(*nearest);
   }
   s.omega_err = std::max(block_error(peaks), settings.frequency_accuracy * whole.spectrum.resolution);
   return s;

@@ -18,6 +18,13 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// " in the band [a, b]" for the warnings; empty for the whole spectrum.
+std::string frequency_band(const analysis::SeriesStatisticsSettings& statistics) {
+  if (statistics.omega_min <= 0.0 && statistics.omega_max <= 0.0) return {};
+  return " in the band omega = [" + base::format_value(statistics.omega_min) + ", " +
+         (statistics.omega_max > 0.0 ? base::format_value(statistics.omega_max) : std::string("Nyquist")) + "]";
+}
+
 struct Evaluation {
   double chi2 = inf;
   analysis::SeriesStatistics model;
@@ -143,11 +150,14 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
     throw std::invalid_argument((data.source.empty() ? std::string("rate series") : data.source) + ": " + e.what());
   }
   const auto& observed = fit.data_statistics;
+  fit.omega_min = settings.statistics.omega_min;
+  fit.omega_max = settings.statistics.omega_max;
+  const std::string band = frequency_band(settings.statistics);
   FrequencyStatistic frequency = settings.frequency;
   if (frequency == FrequencyStatistic::peak) {
     if (!observed.omega) {
       frequency = FrequencyStatistic::none;
-      fit.warnings.push_back("the data's spectrum has no peak: the frequency is left out, Gamma rests on the mean and standard deviation");
+      fit.warnings.push_back("the data's spectrum has no peak" + band + ": the frequency is left out, Gamma rests on the mean and standard deviation");
     } else if (!std::isfinite(observed.omega_err)) {
       frequency = FrequencyStatistic::none;
       fit.warnings.push_back("the data's largest spectral maximum, omega = " + base::format_value(*observed.omega) +
@@ -159,8 +169,9 @@ GammaStatisticsFit fit_gamma_statistics(const RateSeriesData& data, const Stress
     }
   } else if (frequency == FrequencyStatistic::centroid && !std::isfinite(observed.omega_centroid_err)) {
     frequency = FrequencyStatistic::none;
-    fit.warnings.push_back("the data's series (or one of its spectral blocks) is constant to round-off: the spectral centroid is "
-                           "left out, Gamma rests on the mean and standard deviation");
+    fit.warnings.push_back("the data's series (or one of its spectral blocks) is constant to round-off" +
+                           (band.empty() ? std::string() : " or has no power" + band) +
+                           ": the spectral centroid is left out, Gamma rests on the mean and standard deviation");
   }
 
   // The sampling check is about the frequency: silent where it is not used.

@@ -70,6 +70,10 @@ void add_gamma_fit_options(OptionTable& t, GammaFitRequest& r) {
             "Blocks of the batch-means errors of mean, std and centroid (--from statistics)");
   t.flag("independent-statistics", r.independent_statistics,
          "chi2 without the statistics' block correlations (--from statistics; as before 2026-12-24)");
+  t.number("omega-min", r.statistics.statistics.omega_min,
+           "Lower edge of the band of the frequency statistic (--from statistics; angular, the file's time units)");
+  t.number("omega-max", r.statistics.statistics.omega_max,
+           "Upper edge of that band (0: the Nyquist frequency); for particle data, below their collisional noise");
   t.text("frequency", r.frequency,
          "Frequency statistic (--from statistics): peak (largest spectral peak) | centroid (spectral centroid, "
          "continuous: for chaotic runs) | none");

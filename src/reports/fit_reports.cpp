@@ -141,6 +141,8 @@ nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeries
                           {"pull", number_or_null(s.pull)}});
   }
   j["statistics"] = statistics;
+  j["omega_min"] = fit.omega_min;
+  j["omega_max"] = fit.omega_max > 0.0 ? nlohmann::json(fit.omega_max) : nlohmann::json(nullptr);  // null: Nyquist
   std::vector<double> gamma, chi2;
   for (const auto& p : fit.profile) gamma.push_back(p.gamma), chi2.push_back(p.chi2);
   j["profile_gamma"] = numbers(gamma);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "rheochaos/analysis/power_spectrum.hpp"
 #include "rheochaos/analysis/series_statistics.hpp"
 #include "rheochaos/fit/gamma_statistics_fit.hpp"
 
@@ -104,6 +105,83 @@ TEST(SeriesStatistics, NoiseMaximaAreNotAFrequency) {
   }
 }
 
+TEST(SeriesStatistics, TheBandPicksTheLargestPeakWithinIt) {
+  // x = 0.5 sin(0.7 t) + 2 sin(4.1 t): the largest peak is 4.1, the largest below ω = 2 is 0.7.
+  std::vector<double> x;
+  for (int i = 0; i < 8000; ++i) {
+    const double t = 0.05 * i;
+    x.push_back(0.5 * std::sin(0.7 * t) + 2.0 * std::sin(4.1 * t));
+  }
+  const auto whole = rheochaos::analysis::series_statistics(x, 0.05);
+  ASSERT_TRUE(whole.omega.has_value());
+  EXPECT_NEAR(*whole.omega, 4.1, 3 * whole.omega_err);
+  rheochaos::analysis::SeriesStatisticsSettings below;
+  below.omega_max = 2.0;
+  const auto low = rheochaos::analysis::series_statistics(x, 0.05, below);
+  ASSERT_TRUE(low.omega.has_value());
+  EXPECT_NEAR(*low.omega, 0.7, 3 * low.omega_err);
+  EXPECT_LT(low.omega_err, 0.01);
+  EXPECT_DOUBLE_EQ(low.samples_per_period, 2 * std::numbers::pi / (*low.omega * 0.05));
+  rheochaos::analysis::SeriesStatisticsSettings above;
+  above.omega_min = 2.0;
+  const auto high = rheochaos::analysis::series_statistics(x, 0.05, above);
+  ASSERT_TRUE(high.omega.has_value());
+  EXPECT_DOUBLE_EQ(*high.omega, *whole.omega);
+  rheochaos::analysis::SeriesStatisticsSettings empty;  // a band without a line
+  empty.omega_min = 1.5;
+  empty.omega_max = 3.0;
+  EXPECT_FALSE(rheochaos::analysis::series_statistics(x, 0.05, empty).omega.has_value());
+}
+
+TEST(SeriesStatistics, TheBandKeepsBroadBandNoiseOutOfTheCentroid) {
+  // A slow oscillation (ω = 0.3, amplitude 1) under white noise of std 1 up to the Nyquist
+  // frequency 10π, like the collisional noise over a DEM run's oscillation: the whole
+  // spectrum's centroid is the noise's (≈ 5π), the band's below ω = 1 is the oscillation's.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> x;
+  for (int i = 0; i < 16384; ++i) x.push_back(std::sin(0.3 * 0.1 * i) + noise(rng));
+  const auto whole = rheochaos::analysis::series_statistics(x, 0.1);
+  EXPECT_GT(whole.omega_centroid, 10.0);
+  rheochaos::analysis::SeriesStatisticsSettings band;
+  band.omega_max = 1.0;
+  const auto s = rheochaos::analysis::series_statistics(x, 0.1, band);
+  ASSERT_EQ(s.block_centroid.size(), 8u);
+  EXPECT_TRUE(std::isfinite(s.omega_centroid_err));
+  // The noise in the band (1/(10π) of its power, flat over [0, 1]) pulls the centroid from
+  // 0.3 towards 0.5 by a few hundredths.
+  EXPECT_NEAR(s.omega_centroid, 0.3, 0.05);
+  EXPECT_LT(s.omega_centroid_err, 0.05);
+  ASSERT_TRUE(s.omega.has_value());
+  EXPECT_NEAR(*s.omega, 0.3, 3 * s.omega_err + 1e-3);
+  // The band's centroid is the spectrum's restricted to it; the full band, the whole one.
+  const auto spectrum = rheochaos::analysis::periodogram(x, 0.1);
+  EXPECT_DOUBLE_EQ(rheochaos::analysis::spectral_centroid(spectrum, 0.0, 1e9), rheochaos::analysis::spectral_centroid(spectrum));
+  EXPECT_LT(rheochaos::analysis::spectral_centroid(spectrum, 0.0, 1.0), 1.0);
+  EXPECT_TRUE(std::isnan(rheochaos::analysis::spectral_centroid(spectrum, 1e6, 2e6)));
+}
+
+TEST(SeriesStatistics, RefusesABadBandNamingTheEdge) {
+  std::vector<double> x;
+  for (int i = 0; i < 4000; ++i) x.push_back(std::sin(1.3 * 0.05 * i));
+  const auto message = [&](double lo, double hi) {
+    rheochaos::analysis::SeriesStatisticsSettings band;
+    band.omega_min = lo;
+    band.omega_max = hi;
+    try {
+      (void)rheochaos::analysis::series_statistics(x, 0.05, band);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  EXPECT_NE(message(-1.0, 0.0).find("omega_min = -1"), std::string::npos) << message(-1.0, 0.0);
+  EXPECT_NE(message(0.0, -2.0).find("omega_max = -2"), std::string::npos) << message(0.0, -2.0);
+  EXPECT_NE(message(2.0, 1.0).find("omega_max = 1 is not above omega_min = 2"), std::string::npos) << message(2.0, 1.0);
+  EXPECT_NE(message(std::nan(""), 0.0).find("omega_min = nan"), std::string::npos) << message(std::nan(""), 0.0);
+  EXPECT_EQ(message(0.5, 0.0), "no exception");  // omega_max = 0: up to the Nyquist frequency
+}
+
 TEST(GammaStatisticsFit, RecoversGammaFromTheModelsOwnPeriodicRun) {
   const auto fit = fit_gamma_statistics(synthetic(1e-3), experiment(1), narrow_scan(5e-4, 2e-3));
   ASSERT_TRUE(fit.converged) << fit.why;
@@ -188,6 +266,26 @@ TEST(GammaStatisticsFit, DataWithoutAPeakLeaveTheFrequencyOutWithAWarning) {
   EXPECT_NE(fit.why.find("do not determine Gamma"), std::string::npos) << fit.why;
   bool warned = false;
   for (const auto& w : fit.warnings) warned = warned || w.find("no peak: the frequency is left out") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(GammaStatisticsFit, TheBandIsRecordedAndAPeakOutsideItIsLeftOut) {
+  // The periodic run's line is at ω = 2π/3.51 = 1.79. A band [0, 5] keeps it; a band [0, 1]
+  // has no peak: the frequency is left out, with a warning. What is checked is which statistics
+  // enter, not Γ, so the scan is 3 points beside the true Γ (its end is the minimum: no search).
+  GammaStatisticsSettings settings = narrow_scan(2e-3, 4e-3, 3);
+  settings.statistics.omega_max = 5.0;
+  const RateSeriesData data = synthetic(1e-3);
+  const auto banded = fit_gamma_statistics(data, experiment(1), settings);
+  EXPECT_DOUBLE_EQ(banded.omega_max, 5.0);
+  ASSERT_EQ(banded.statistics.size(), 3u);
+  EXPECT_EQ(banded.statistics[2].name, "omega_peak");
+  EXPECT_NEAR(banded.statistics[2].data, 2 * std::numbers::pi / 3.51, 0.01);
+  settings.statistics.omega_max = 1.0;
+  const auto outside = fit_gamma_statistics(data, experiment(1), settings);
+  EXPECT_EQ(outside.statistics.size(), 2u);
+  bool warned = false;
+  for (const auto& w : outside.warnings) warned = warned || w.find("no peak in the band omega = [0, 1]") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

@@ -310,12 +310,17 @@ TEST(CliFit, GammaFromTheStatisticsOfAStressControlledRun) {
   EXPECT_EQ(j.at("gdot_model").size(), 1000u);
   EXPECT_EQ(j.at("profile_gamma").size(), j.at("profile_chi2").size());
   const auto centroid = run_json("fit gamma " + file + " --from statistics" + experiment +
-                                 " --gamma-min 5e-4 --gamma-max 2e-3 --scan-points 5 --frequency centroid");
+                                 " --gamma-min 5e-4 --gamma-max 2e-3 --scan-points 5 --frequency centroid --omega-max 5");
   EXPECT_EQ(centroid.at("statistics").at(2).at("name"), "omega_centroid");
+  EXPECT_EQ(centroid.at("omega_max").get<double>(), 5.0);
+  EXPECT_TRUE(j.at("omega_max").is_null());  // no band: up to the Nyquist frequency
   EXPECT_NEAR(centroid.at("gamma").get<double>(), 1e-3, centroid.at("gamma_err").get<double>());
   const auto median = rheochaos_run("fit gamma " + file + " --from statistics" + experiment + " --frequency median");
   EXPECT_EQ(median.exit_code, 2) << median.err;
   EXPECT_NE(median.err.find("'median' is not one of none, peak, centroid"), std::string::npos) << median.err;
+  const auto band = rheochaos_run("fit gamma " + file + " --from statistics" + experiment + " --omega-min 2 --omega-max 1");
+  EXPECT_EQ(band.exit_code, 2) << band.err;
+  EXPECT_NE(band.err.find("omega_max = 1 is not above omega_min = 2"), std::string::npos) << band.err;
   const auto unknown = rheochaos_run("fit gamma " + file + " --from spectra" + experiment);
   EXPECT_EQ(unknown.exit_code, 2) << unknown.err;
   EXPECT_NE(unknown.err.find("--from 'spectra'"), std::string::npos) << unknown.err;

@@ -78,6 +78,8 @@ struct WelchOptions {
 // continuously with the spectrum, so a statistic of chaotic runs built on it does not jump
 // between spectral maxima. NaN for a spectrum without power above ω = 0.
 [[nodiscard]] double spectral_centroid(const Spectrum& spectrum);
+// The same over the bins with omega_min ≤ ω_j ≤ omega_max (and j ≥ 1); NaN for no power there.
+[[nodiscard]] double spectral_centroid(const Spectrum& spectrum, double omega_min, double omega_max);
 
 [[nodiscard]] std::string_view to_string(Window window);
 [[nodiscard]] std::string_view to_string(Detrend detrend);

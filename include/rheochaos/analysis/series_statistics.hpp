@@ -16,6 +16,12 @@
 // The block values of mean, std and centroid are kept: the three are strongly correlated (in a
 // chaotic run of the model, +0.78 for mean and std, −0.61 for std and centroid), and a fit that
 // treats them as independent counts the same information twice.
+// Both frequencies can be confined to a band [omega_min, omega_max]: the peak is then the
+// largest within it and the centroid the centroid of the band's power. Particle data need it,
+// since a DEM run's strain rate has broad-band noise up to the collision frequencies. That
+// noise sets the centroid of the whole spectrum and often the largest maximum too, while the
+// oscillation that the model describes lies decades below (a large-cell DEM run: noise
+// centroid near 0.1, oscillation at 3·10⁻³ in particle units).
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -32,18 +38,23 @@ struct SeriesStatisticsSettings {
   std::size_t frequency_blocks = 4;  // for the frequency (≥ 2; each ≥ minimum_spectrum_samples)
   SpectrumSettings spectrum;         // the estimate whose largest peak is the dominant frequency
   double frequency_accuracy = 0.02;  // the frequency's error floor, in resolutions 2π/T
+  // The band of both frequency statistics (angular frequency, the series' time units);
+  // omega_max = 0: up to the Nyquist frequency.
+  double omega_min = 0.0, omega_max = 0.0;
 };
 
 struct SeriesStatistics {
   static constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   double mean = nan, mean_err = nan;
   double std = nan, std_err = nan;  // population standard deviation about the mean
-  // The largest peak of the whole series' spectrum (nullopt: none, e.g. steady or broad-band);
+  // The largest peak of the whole series' spectrum within the band (nullopt: none, e.g. steady
+  // or broad-band);
   // omega_err is NaN where a block has no peak within its resolution 2π/T_block of omega (the
   // raw periodogram of noise has maxima anywhere: such a peak is not the signal's).
   std::optional<double> omega;
   double omega_err = nan;
-  // The mean angular frequency of the fluctuations' power (NaN: a stationary series); its
+  // The mean angular frequency of the fluctuations' power within the band (NaN: a stationary
+  // series, or no power in the band); its
   // error is NaN where a block is stationary or shorter than minimum_spectrum_samples.
   double omega_centroid = nan, omega_centroid_err = nan;
   // Each block's value (`blocks` of them): the mean, the standard deviation linearised about the
@@ -57,7 +68,8 @@ struct SeriesStatistics {
 
 // Throws std::invalid_argument (naming the value) for fewer than 2 blocks, a series shorter
 // than frequency_blocks × minimum_spectrum_samples or blocks samples, a non-finite value or
-// dt ≤ 0.
+// dt ≤ 0, and for a band with omega_min < 0, omega_max < 0, a non-finite edge or
+// 0 < omega_max ≤ omega_min.
 [[nodiscard]] SeriesStatistics series_statistics(std::span<const double> x, double dt,
                                                  const SeriesStatisticsSettings& settings = {});
 

@@ -91,6 +91,7 @@ struct GammaStatisticsFit {
   bool converged = false;
   std::string why;
   std::vector<StatisticComparison> statistics;  // the ones used, at the fitted Γ
+  double omega_min = 0.0, omega_max = 0.0;      // the frequency statistics' band (0: no limit)
   analysis::SeriesStatistics data_statistics;
   std::vector<ProfilePoint> profile;            // every Γ evaluated, in increasing Γ
   std::size_t integrations = 0;

@@ -2,6 +2,8 @@
 // series (a model or DEM run's time_series.csv, or any numeric table whose first column is t).
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
+#include <string>
 
 #include "commands.hpp"
 #include "rheochaos/analysis/uniform_series.hpp"
@@ -26,7 +28,14 @@ int run(const SpectrumOptions& o) {
   const auto column = io::read_series_column(r.file, r.column, r.t_min.value_or(-HUGE_VAL));
   analysis::UniformSeriesOptions uniform;
   uniform.non_uniform = r.resample ? analysis::NonUniformSampling::resample : analysis::NonUniformSampling::refuse;
-  const auto series = analysis::make_uniform_series(column.t, column.values, uniform);
+  const auto series = [&] {
+    try {
+      return analysis::make_uniform_series(column.t, column.values, uniform);
+    } catch (const std::invalid_argument& e) {
+      if (r.resample) throw;
+      throw std::invalid_argument(std::string(e.what()) + " (--resample interpolates it)");
+    }
+  }();
   const auto report = analysis::analyse_spectrum(series.values, series.dt, settings);
   if (report.sampling.warning) std::cerr << "rheochaos: warning: " << *report.sampling.warning << '\n';
   const analysis::SeriesSource source{r.file, column.name};

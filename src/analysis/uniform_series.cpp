@@ -68,7 +68,7 @@ UniformSeries make_uniform_series(std::span<const double> t, std::span<const dou
     throw std::invalid_argument("time series is not uniformly sampled: interval " + base::format_value(t[worst] - t[worst - 1]) +
                                 " before t = " + base::format_value(t[worst]) + " (" + row(worst) +
                                 ") differs from the mean interval " + base::format_value(mean_dt) +
-                                "; resample it (e.g. --resample) or pass uniform data");
+                                "; interpolate it onto a uniform grid (NonUniformSampling::resample) or pass uniform data");
   }
   std::vector<double> intervals(n - 1);
   for (std::size_t i = 1; i < n; ++i) intervals[i - 1] = t[i] - t[i - 1];

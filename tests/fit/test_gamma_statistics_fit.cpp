@@ -311,6 +311,11 @@ TEST(GammaStatisticsFit, RefusesBadDataNamingTheValue) {
   RateSeriesData uneven = d;
   uneven.t[100] += 0.05;
   expect_message(uneven, "not uniformly sampled");
+  try {  // fit gamma has no --resample: the library's message names no CLI flag
+    (void)fit_gamma_statistics(uneven, experiment(), narrow_scan(5e-4, 2e-3));
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).find("--resample"), std::string::npos) << e.what();
+  }
   RateSeriesData sizes = d;
   sizes.gdot.pop_back();
   expect_message(sizes, "run.csv");

@@ -161,6 +161,7 @@ TEST_F(CliSpectrum, NonUniformSamplingIsRefusedUnlessResampled) {
     }
   }
   expect_refused(path, "not uniformly sampled");
+  expect_refused(path, "(--resample interpolates it)");
   const auto j = spectrum_json(path + " --resample");
   EXPECT_TRUE(j.at("resampled").get<bool>());
   EXPECT_NEAR(j.at("omega_peak").get<double>(), w, 0.1 * j.at("resolution").get<double>());

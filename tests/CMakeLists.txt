@@ -6,6 +6,12 @@ function(rheochaos_add_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE rheochaos::rheochaos rheochaos_test_support GTest::gtest_main
                                         rheochaos_warnings)
+  if(RHEOCHAOS_SANITIZE)
+    # The tests' own code unoptimised under the sanitizers (the library keeps its -O1): they
+    # compile in ~0.65 of the time (gtest and nlohmann::json templates; measured on 4 files)
+    # and run ~4 % longer (summed ASan test times 308 → 320 s), since their work is the library's.
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

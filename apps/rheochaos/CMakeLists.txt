@@ -11,3 +11,9 @@ target_link_libraries(rheochaos_cli_commands
 add_executable(rheochaos_cli main.cpp)
 set_target_properties(rheochaos_cli PROPERTIES OUTPUT_NAME rheochaos)
 target_link_libraries(rheochaos_cli PRIVATE rheochaos_cli_commands rheochaos_warnings)
+if(RHEOCHAOS_SANITIZE)
+  # As the tests (tests/CMakeLists.txt): the commands parse options and print (CLI11 and
+  # nlohmann::json templates), the library under them keeps -O1. Compiles in ~0.65 of the time.
+  target_compile_options(rheochaos_cli_commands PRIVATE -O0)
+  target_compile_options(rheochaos_cli PRIVATE -O0)
+endif()

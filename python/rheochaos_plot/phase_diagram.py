@@ -82,12 +82,15 @@ def from_report(diagram, path_flow_curves):
     return data
 
 
+# The figure's style, applied only while it is drawn: a notebook's own rcParams stay as they were.
+STYLE = {"font.size": 10, "axes.linewidth": 0.8, "font.family": "serif", "mathtext.fontset": "cm"}
+
+
+@plt.rc_context(STYLE)
 def figure(data):
     """Fig. 4: regimes in (phi, sigma) and the flow curves along the two reference paths."""
     summary, phi = data["summary"], data["phi"]
     s_lo, s_hi = summary["sigma_range"]
-    plt.rcParams.update({"font.size": 10, "axes.linewidth": 0.8, "font.family": "serif",
-                         "mathtext.fontset": "cm"})
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11.5, 4.6), gridspec_kw={"width_ratios": [1.45, 1]})
 
     ax.set_yscale("log")

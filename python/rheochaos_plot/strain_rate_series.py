@@ -54,6 +54,12 @@ def csv_of(run):
     return path / "time_series.csv" if path.is_dir() else path
 
 
+# The figure's style, applied only while main() draws: a notebook that calls it keeps its rcParams.
+STYLE = {"font.size": 9, "axes.linewidth": 0.7, "font.family": "serif", "mathtext.fontset": "cm",
+         "xtick.direction": "in", "ytick.direction": "in", "xtick.top": True, "ytick.right": True}
+
+
+@plt.rc_context(STYLE)
 def main(argv=None):
     matplotlib.use("Agg")  # a script writes files; the functions leave a caller's backend (Jupyter's inline) alone
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -82,9 +88,6 @@ def main(argv=None):
     else:
         out = Path("strain_rate_series.png")
 
-    plt.rcParams.update({"font.size": 9, "axes.linewidth": 0.7, "font.family": "serif",
-                         "mathtext.fontset": "cm", "xtick.direction": "in", "ytick.direction": "in",
-                         "xtick.top": True, "ytick.right": True})
     n = len(runs)
     fig, axes = plt.subplots(n, 1, figsize=(6.4, 0.95 * n + 0.9 + (0.6 if n == 1 else 0.0)), sharex=True, squeeze=False)
     axes = axes[:, 0]

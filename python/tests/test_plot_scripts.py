@@ -68,6 +68,29 @@ def test_importing_the_plotting_modules_keeps_the_callers_backend():
     assert r.stdout.strip() == "svg", f"a plotting module changed the backend to {r.stdout.strip()}"
 
 
+def test_the_figures_style_does_not_leak_into_the_callers_rcparams(tmp_path):
+    """phase_diagram.figure and strain_rate_series.main draw in their own style (serif, ...) and
+    leave a notebook's rcParams as they were (they used to rcParams.update them)."""
+    code = ("import sys, matplotlib; matplotlib.use('Agg'); sys.path.append(sys.argv[1])\n"
+            "import matplotlib.pyplot as plt, rheochaos\n"
+            "from rheochaos_plot import phase_diagram, strain_rate_series\n"
+            "before = dict(plt.rcParams)\n"
+            "d = rheochaos.phase_diagram(phi_points=21, path_points=20, length=[5])\n"
+            "paths = [rheochaos.flowcurve(phi=p, sigma_min=d['sigma_range'][0], sigma_max=d['sigma_range'][1], points=20)"
+            " for p in d['paths']]\n"
+            "fig = phase_diagram.figure(phase_diagram.from_report(d, paths))\n"
+            "drawn = fig.axes[0].xaxis.label.get_fontfamily()\n"
+            "rheochaos.integrate(t_end=5.0, points=20, output_interval=0.5, output=sys.argv[2])\n"
+            "strain_rate_series.main([sys.argv[2], '-o', sys.argv[2] + '/rate.png'])\n"
+            "changed = sorted(k for k in before if k != 'backend' and plt.rcParams[k] != before[k])\n"
+            "print(drawn, changed)")
+    package = Path(__file__).resolve().parents[1]
+    r = subprocess.run([sys.executable, "-c", code, str(package), str(tmp_path / "run")], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip().splitlines()[-1] == "['serif'] []", r.stdout
+
+
 def test_flow_curve_fit_directory_and_residual_plot(tmp_path, cli_run):
     """fit_flowcurve(output=DIR) writes the directory `fit flowcurve --output` writes (the same
     fit.json), residuals.csv holds the fit's normalised residuals, and the residual plot is

@@ -7,9 +7,11 @@ function(rheochaos_add_test name label)
   target_link_libraries(${name} PRIVATE rheochaos::rheochaos rheochaos_test_support GTest::gtest_main
                                         rheochaos_warnings)
   if(RHEOCHAOS_SANITIZE)
-    # The tests' own code unoptimised under the sanitizers (the library keeps its -O1): they
-    # compile in ~0.65 of the time (gtest and nlohmann::json templates; measured on 4 files)
-    # and run ~4 % longer (summed ASan test times 308 → 320 s), since their work is the library's.
+    # The tests' own code unoptimised under the sanitizers (the library keeps its -O1): the
+    # tests compile in 0.5–0.84 of the time (gtest and nlohmann::json templates; 5 files
+    # measured). With the CLI commands also at -O0 (apps/rheochaos/CMakeLists.txt) the fresh-clone
+    # CI run of 2026-12-24 took 1521 s against 1605 s: ASan build 629 → 527 s, ASan tests
+    # 216 → 255 s (summed test times 390 → 463 s, most of it the CLI robustness tests).
     target_compile_options(${name} PRIVATE -O0)
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)

@@ -13,7 +13,9 @@ set_target_properties(rheochaos_cli PROPERTIES OUTPUT_NAME rheochaos)
 target_link_libraries(rheochaos_cli PRIVATE rheochaos_cli_commands rheochaos_warnings)
 if(RHEOCHAOS_SANITIZE)
   # As the tests (tests/CMakeLists.txt): the commands parse options and print (CLI11 and
-  # nlohmann::json templates), the library under them keeps -O1. Compiles in ~0.65 of the time.
+  # nlohmann::json templates), the library under them keeps -O1. They compile in 0.58–0.68 of
+  # the time; the in-process robustness tests, which build the whole command tree for every bad
+  # value, run ~55 s longer in sum — net, the CI run was still 84 s shorter (tests/CMakeLists.txt).
   target_compile_options(rheochaos_cli_commands PRIVATE -O0)
   target_compile_options(rheochaos_cli PRIVATE -O0)
 endif()

@@ -10,6 +10,7 @@ returns a dict with the fields of the command's ``--json`` output.
     lyapunov, classify                      Lyapunov exponents, classification of a run
     sweep                                   classified runs over a grid (sweep)
     spectrum                                power spectrum of a time series (spectrum)
+    series_statistics                       mean, std and frequencies with batch-means errors (fit gamma --from statistics)
     fit_flowcurve, fit_gamma                fits to data (fit flowcurve, fit gamma)
     fit_gamma_statistics                    Gamma from a stress-controlled run (fit gamma --from statistics)
     model_units                             the model's units (b = c = 1) in a fit's data units
@@ -777,6 +778,32 @@ def phase_diagram(phi_min: float = 0.785, phi_max: float = 0.825, phi_points: in
                                 [float(x) for x in length], bc, plate_mass)
 
 
+def series_statistics(x, t=None, dt: Optional[float] = None, blocks: int = 8, frequency_blocks: int = 4,
+                      omega_min: float = 0.0, omega_max: float = 0.0, t_min: Optional[float] = None) -> dict:
+    """Summary statistics of a uniformly sampled series x (at times t, or every dt), each with a
+    batch-means error (``analysis::series_statistics``, the statistics ``fit gamma --from
+    statistics`` compares; its JSON ``data_statistics``): ``mean``, ``std`` (over ``blocks``
+    blocks), ``omega_peak`` (the largest spectral peak, its error from ``frequency_blocks``
+    blocks; None where the blocks do not share it), ``omega_centroid`` (the spectral centroid),
+    each with ``…_err``; the block values ``block_mean``, ``block_std``, ``block_centroid``;
+    ``samples_per_period``, ``sampling_warning``, ``samples``, ``dt``. ``omega_min``,
+    ``omega_max`` confine both frequencies to a band (0: no upper limit), e.g. below the
+    collisional noise of particle data. ``t_min`` drops the samples before it (needs t).
+    Non-uniform t is refused; errors are ValueError naming the value.
+    """
+    import numpy as np
+
+    x = np.ascontiguousarray(x, dtype=float)
+    if t is not None:
+        t = np.ascontiguousarray(t, dtype=float)
+        if t_min is not None:
+            keep = t >= t_min
+            t, x = np.ascontiguousarray(t[keep]), np.ascontiguousarray(x[keep])
+    elif t_min is not None:
+        raise ValueError("t_min needs the sample times t")
+    return _core._series_statistics(x, t, dt, blocks, frequency_blocks, omega_min, omega_max)
+
+
 def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram", segment_length: int = 0,
              resolution: float = 0.0, overlap: float = 0.5, window: str = "hann", detrend: str = "constant",
              average: str = "mean", prominence: float = 10.0, resample: bool = False, t_min: Optional[float] = None,
@@ -805,6 +832,6 @@ def spectrum(x, t=None, dt: Optional[float] = None, method: str = "periodogram",
 
 __all__ = ["__version__", "ModelSpec", "RunSpec", "IntegrationError", "model", "stability", "flowcurve",
            "phase_diagram", "spectrum", "integrate", "lyapunov", "classify",
-           "fit_flowcurve", "fit_gamma", "fit_gamma_statistics", "FitError",
+           "fit_flowcurve", "fit_gamma", "fit_gamma_statistics", "FitError", "series_statistics",
            "dem_collide", "dem_particles", "dem_shear", "dem_flowcurve", "dem_stress", "dem_export_lammps",
            "dem_lammps_thermo", "sweep"]

@@ -193,6 +193,12 @@ def test_fit_gamma_statistics_recovers_gamma_and_is_the_cli_json(cli, tmp_path):
     assert py["gamma"] == pytest.approx(1e-3, abs=2 * py["gamma_err"])
     arrays = rheochaos.fit_gamma_statistics(t=run["series"]["t"], gdot=run["series"]["mean_gdot"], **kw)
     assert arrays["gamma"] == pytest.approx(py["gamma"], rel=1e-6)
+    # data_statistics are rheochaos.series_statistics of the rows after t_start
+    t, gdot = np.asarray(run["series"]["t"]), np.asarray(run["series"]["mean_gdot"])
+    after = t > 100
+    statistics = rheochaos.series_statistics(gdot[after], t=t[after])
+    statistics.pop("dt")
+    assert arrays["data_statistics"] == statistics
     centroid = rheochaos.fit_gamma_statistics(series, frequency="centroid", omega_max=5.0, **kw)
     ref = cli("fit", "gamma", str(series), "--from", "statistics", "--sigma", "0.17", "--points", "32", "--t-step", "100",
               "--gamma-min", "5e-4", "--gamma-max", "2e-3", "--scan-points", "5", "--frequency", "centroid",

@@ -1,15 +1,10 @@
 #include "rheochaos/reports/fit_reports.hpp"
 
 #include "rheochaos/reports/json_values.hpp"
+#include "rheochaos/reports/series_statistics_report.hpp"
 
 namespace rheochaos::reports {
 namespace {
-
-nlohmann::json numbers(const std::vector<double>& values) {
-  nlohmann::json list = nlohmann::json::array();
-  for (double v : values) list.push_back(number_or_null(v));
-  return list;
-}
 
 void add(nlohmann::json& j, const std::string& name, const fit::Estimate& e) {
   j[name] = number_or_null(e.value);
@@ -141,6 +136,7 @@ nlohmann::json to_json(const fit::GammaStatisticsFit& fit, const fit::RateSeries
                           {"pull", number_or_null(s.pull)}});
   }
   j["statistics"] = statistics;
+  j["data_statistics"] = to_json(fit.data_statistics);
   j["omega_min"] = fit.omega_min;
   j["omega_max"] = fit.omega_max > 0.0 ? nlohmann::json(fit.omega_max) : nlohmann::json(nullptr);  // null: Nyquist
   std::vector<double> gamma, chi2;

@@ -307,6 +307,12 @@ TEST(CliFit, GammaFromTheStatisticsOfAStressControlledRun) {
   EXPECT_LT(j.at("gamma_err").get<double>(), 1e-5);
   EXPECT_LT(j.at("chi2_dof").get<double>(), 3.0);
   EXPECT_EQ(j.at("statistics").size(), 3u);
+  // The data's statistics in full, the compared ones equal to the table's.
+  const auto& data = j.at("data_statistics");
+  EXPECT_EQ(data.at("samples"), 1000);
+  EXPECT_EQ(data.at("block_mean").size(), 8u);
+  EXPECT_EQ(data.at("mean").get<double>(), j.at("statistics").at(0).at("data").get<double>());
+  EXPECT_EQ(data.at("omega_peak").get<double>(), j.at("statistics").at(2).at("data").get<double>());
   EXPECT_EQ(j.at("gdot_model").size(), 1000u);
   EXPECT_EQ(j.at("profile_gamma").size(), j.at("profile_chi2").size());
   const auto centroid = run_json("fit gamma " + file + " --from statistics" + experiment +

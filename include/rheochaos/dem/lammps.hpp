@@ -1,6 +1,7 @@
 #pragma once
 // Bridge to LAMMPS for large systems: an input deck and a data file for the same disks,
-// contact law and Lees–Edwards protocol (reference: Debian's lammps 20220106), and a reader of
+// contact law and Lees–Edwards protocol (reference: Debian's lammps package 20220106, whose lmp
+// banner reads "29 Sep 2021 - Update 2": the same stable release), and a reader of
 // LAMMPS thermo output so that spectrum and fitting tools take LAMMPS runs too.
 //
 // Parameter mapping (LAMMPS units lj, atom_style sphere, dimension 2):

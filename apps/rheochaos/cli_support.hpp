@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -40,6 +41,30 @@ using CommonOptions = options::CommonRequest;
 // Adds every option of a library table (the table and the fields it binds must outlive `app`):
 // scalars take the last value given, lists accumulate ("--length 2 5" or "--length 2 --length 5").
 void add_options(CLI::App& app, options::OptionTable& table);
+
+// The options of a command whose flags are one request's table: the flags every command has,
+// the request, and the table that binds both to their names.
+template <class Request>
+struct TableOptions {
+  CommonOptions common;
+  Request request;
+  options::OptionTable table;
+};
+
+// Adds subcommand `name` to `parent` with the common options and those `add_request_options`
+// binds to its request; selecting it calls run(options), which returns the exit code. Returns
+// the subcommand.
+template <class Request, class Run>
+CLI::App* add_table_command(CLI::App& parent, Registry& registry, const std::string& name, const std::string& what,
+                            void (*add_request_options)(options::OptionTable&, Request&), Run run) {
+  auto o = std::make_shared<TableOptions<Request>>();
+  auto* sub = parent.add_subcommand(name, what);
+  options::add_common_options(o->table, o->common);
+  add_request_options(o->table, o->request);
+  add_options(*sub, o->table);
+  registry.push_back({sub, &o->table, [o, run] { return run(*o); }});
+  return sub;
+}
 
 // Creates the directory if needed; throws std::runtime_error naming it if impossible.
 std::filesystem::path prepare_output_dir(const std::string& dir);

@@ -16,17 +16,9 @@
 namespace rheochaos::cli {
 namespace {
 
-struct FitFlowCurveOptions {
-  CommonOptions common;
-  options::FlowCurveFitRequest request;
-  options::OptionTable table;
-};
+using FitFlowCurveOptions = TableOptions<options::FlowCurveFitRequest>;
 
-struct FitGammaOptions {
-  CommonOptions common;
-  options::GammaFitRequest request;
-  options::OptionTable table;
-};
+using FitGammaOptions = TableOptions<options::GammaFitRequest>;
 
 template <class Result>
 int report_gamma(const FitGammaOptions& o, const Result& result, const nlohmann::json& j) {
@@ -78,19 +70,11 @@ int run(const FitFlowCurveOptions& o) {
 void register_fit(CLI::App& app, Registry& registry) {
   auto* fit = app.add_subcommand("fit", "Fit the model to data: flow-curve coefficients a(phi), b, c");
   fit->require_subcommand(1);
-  auto o = std::make_shared<FitFlowCurveOptions>();
-  auto* sub = fit->add_subcommand("flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs or LAMMPS logs");
-  options::add_common_options(o->table, o->common);
-  options::add_flow_curve_fit_options(o->table, o->request);
-  add_options(*sub, o->table);
-  registry.push_back({sub, &o->table, [o] { return run(*o); }});
-
-  auto g = std::make_shared<FitGammaOptions>();
-  auto* gamma = fit->add_subcommand("gamma", "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv, LAMMPS log)");
-  options::add_common_options(g->table, g->common);
-  options::add_gamma_fit_options(g->table, g->request);
-  add_options(*gamma, g->table);
-  registry.push_back({gamma, &g->table, [g] { return run_gamma(*g); }});
+  add_table_command(*fit, registry, "flowcurve", "Fit a per file (one per phi), b and c shared, to flow-curve CSVs or LAMMPS logs",
+                    options::add_flow_curve_fit_options, run);
+  add_table_command(*fit, registry, "gamma",
+                    "Fit Gamma to a stress step's response or a stress-controlled run's statistics (time_series.csv, LAMMPS log)",
+                    options::add_gamma_fit_options, run_gamma);
 }
 
 }  // namespace rheochaos::cli

@@ -2,7 +2,6 @@
 // of a validation system (--system lorenz | lorenz96), with error bars, the Kaplan–Yorke
 // dimension and <tr J> (analysis::lyapunov_spectrum). Exit 130/143 on SIGINT/SIGTERM after
 // printing the estimates so far.
-#include <memory>
 
 #include "commands.hpp"
 #include "rheochaos/io/progress_bar.hpp"
@@ -15,11 +14,7 @@
 namespace rheochaos::cli {
 namespace {
 
-struct LyapunovOptions {
-  CommonOptions common;
-  options::LyapunovRequest request;
-  options::OptionTable table;
-};
+using LyapunovOptions = TableOptions<options::LyapunovRequest>;
 
 int run(LyapunovOptions& o) {
   auto s = o.request.settings;
@@ -47,12 +42,8 @@ int run(LyapunovOptions& o) {
 }  // namespace
 
 void register_lyapunov(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<LyapunovOptions>();
-  auto* sub = app.add_subcommand("lyapunov", "Lyapunov exponents (tangent-linear equations, QR) of the model or a test system");
-  options::add_common_options(o->table, o->common);
-  options::add_lyapunov_command_options(o->table, o->request);
-  add_options(*sub, o->table);
-  registry.push_back({sub, &o->table, [o] { return run(*o); }});
+  add_table_command(app, registry, "lyapunov", "Lyapunov exponents (tangent-linear equations, QR) of the model or a test system",
+                    options::add_lyapunov_command_options, run);
 }
 
 }  // namespace rheochaos::cli

@@ -16,11 +16,7 @@
 namespace rheochaos::cli {
 namespace {
 
-struct SpectrumOptions {
-  CommonOptions common;
-  options::SpectrumRequest request;
-  options::OptionTable table;
-};
+using SpectrumOptions = TableOptions<options::SpectrumRequest>;
 
 int run(const SpectrumOptions& o) {
   const auto& r = o.request;
@@ -49,12 +45,8 @@ int run(const SpectrumOptions& o) {
 }  // namespace
 
 void register_spectrum(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<SpectrumOptions>();
-  auto* sub = app.add_subcommand("spectrum", "Power spectrum C(omega), peaks and background of a time series");
-  options::add_common_options(o->table, o->common);
-  options::add_spectrum_options(o->table, o->request);
-  add_options(*sub, o->table);
-  registry.push_back({sub, &o->table, [o] { return run(*o); }});
+  add_table_command(app, registry, "spectrum", "Power spectrum C(omega), peaks and background of a time series",
+                    options::add_spectrum_options, run);
 }
 
 }  // namespace rheochaos::cli

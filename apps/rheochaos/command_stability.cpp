@@ -7,24 +7,20 @@
 #include "rheochaos/reports/stability_text.hpp"
 
 namespace rheochaos::cli {
+namespace {
+
+int run_stability(const TableOptions<options::StabilityRequest>& o) {
+  const auto params = o.request.model.build();
+  const auto a = stability::analyse_point(params, o.request.build());
+  if (!o.common.output_dir.empty() && !a.dispersion.empty()) recording::write_dispersion(o.common.output_dir, a, params);
+  return print_result(o.common, reports::to_json(a), reports::to_text(a));
+}
+
+}  // namespace
 
 void register_stability(CLI::App& app, Registry& registry) {
-  struct Options {
-    CommonOptions common;
-    options::StabilityRequest request;
-    options::OptionTable table;
-  };
-  auto o = std::make_shared<Options>();
-  auto* sub = app.add_subcommand("stability", "Linear stability of stationary flow or the jammed state");
-  options::add_common_options(o->table, o->common);
-  options::add_stability_options(o->table, o->request);
-  add_options(*sub, o->table);
-  registry.push_back({sub, &o->table, [o] {
-    const auto params = o->request.model.build();
-    const auto a = stability::analyse_point(params, o->request.build());
-    if (!o->common.output_dir.empty() && !a.dispersion.empty()) recording::write_dispersion(o->common.output_dir, a, params);
-    return print_result(o->common, reports::to_json(a), reports::to_text(a));
-  }});
+  add_table_command(app, registry, "stability", "Linear stability of stationary flow or the jammed state",
+                    options::add_stability_options, run_stability);
 }
 
 }  // namespace rheochaos::cli

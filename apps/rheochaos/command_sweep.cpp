@@ -1,6 +1,5 @@
 // rheochaos sweep: classify the model's runs over a grid of two of (phi, sigma, Gamma, L), rows
 // into DIR/sweep.csv as they finish, resumable, on every core or MPI ranks (sweep/ in the library).
-#include <memory>
 #include <optional>
 
 #include "commands.hpp"
@@ -13,11 +12,7 @@
 namespace rheochaos::cli {
 namespace {
 
-struct SweepOptions {
-  CommonOptions common;
-  options::SweepRequest request;
-  options::OptionTable table;
-};
+using SweepOptions = TableOptions<options::SweepRequest>;
 
 int run(SweepOptions& o) {
   const auto& r = o.request;
@@ -43,12 +38,8 @@ int run(SweepOptions& o) {
 }  // namespace
 
 void register_sweep(CLI::App& app, Registry& registry) {
-  auto o = std::make_shared<SweepOptions>();
-  auto* sub = app.add_subcommand("sweep", "Classify runs over a grid of two of phi, sigma, gamma, length (rows in DIR/sweep.csv)");
-  options::add_common_options(o->table, o->common);
-  options::add_sweep_options(o->table, o->request);
-  add_options(*sub, o->table);
-  registry.push_back({sub, &o->table, [o] { return run(*o); }});
+  add_table_command(app, registry, "sweep", "Classify runs over a grid of two of phi, sigma, gamma, length (rows in DIR/sweep.csv)",
+                    options::add_sweep_options, run);
 }
 
 }  // namespace rheochaos::cli

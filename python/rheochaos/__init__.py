@@ -505,8 +505,9 @@ def fit_gamma_statistics(data: Any = None, *, sigma: float, t: Any = None, gdot:
     particle data), as
     ``rheochaos fit gamma --from statistics --json``: gamma, gamma_err, gamma_at_bound,
     gamma_profile_lo, gamma_profile_hi, chi2, chi2_dof, dof, converged, why, integrations,
-    statistics (name, data, data_err, model, model_err, pull), omega_min, omega_max (None: no
-    limit), profile_gamma, profile_chi2, dt,
+    statistics (name, data, data_err, model, model_err, pull), data_statistics (as
+    series_statistics returns them), omega_min, omega_max (None: no limit), profile_gamma,
+    profile_chi2, dt,
     t, gdot, gdot_model, warnings.
 
     ``data``: a time_series.csv (columns t, mean_gdot; uniformly sampled) or a LAMMPS log of

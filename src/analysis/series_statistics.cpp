@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rheochaos/analysis/sampling.hpp"
 #include "rheochaos/base/statistics.hpp"
 #include "rheochaos/base/validation.hpp"
 
@@ -105,6 +106,13 @@ SeriesStatistics series_statistics(std::span<const double> x, double dt, const S
   }
 
   s.omega = largest_peak_in_band(whole.peaks, settings);
+  if (settings.omega_min > 0.0 || settings.omega_max > 0.0) {
+    // The sampling check judges the frequency that is used: the band's peak, not the whole
+    // spectrum's (which may be noise outside the band). Its aliasing test stays the spectrum's.
+    PeakAnalysis banded = whole.peaks;
+    banded.omega_peak = s.omega;
+    s.sampling_warning = check_sampling(whole.spectrum, banded, settings.spectrum.samples_per_period).warning;
+  }
   if (!s.omega) return s;
   s.samples_per_period = 2.0 * std::numbers::pi / (*s.omega * dt);
   const std::size_t per = n / settings.frequency_blocks;

@@ -133,6 +133,24 @@ TEST(SeriesStatistics, TheBandPicksTheLargestPeakWithinIt) {
   EXPECT_FALSE(rheochaos::analysis::series_statistics(x, 0.05, empty).omega.has_value());
 }
 
+TEST(SeriesStatistics, TheSamplingCheckJudgesTheBandsPeak) {
+  // 0.5 sin(0.7 t) + 2 sin(7 t) at Δt = 0.05: the fast line's period spans 18 samples (fewer
+  // than 20: a warning); below ω = 2 the slow line's spans 180, and the check is about it.
+  std::vector<double> x;
+  for (int i = 0; i < 8000; ++i) {
+    const double t = 0.05 * i;
+    x.push_back(0.5 * std::sin(0.7 * t) + 2.0 * std::sin(7.0 * t));
+  }
+  const auto whole = rheochaos::analysis::series_statistics(x, 0.05);
+  ASSERT_TRUE(whole.sampling_warning.has_value());
+  EXPECT_NE(whole.sampling_warning->find("too coarsely"), std::string::npos) << *whole.sampling_warning;
+  rheochaos::analysis::SeriesStatisticsSettings below;
+  below.omega_max = 2.0;
+  const auto low = rheochaos::analysis::series_statistics(x, 0.05, below);
+  EXPECT_FALSE(low.sampling_warning.has_value()) << *low.sampling_warning;
+  EXPECT_NEAR(low.samples_per_period, 2 * std::numbers::pi / (0.7 * 0.05), 1.0);
+}
+
 TEST(SeriesStatistics, TheBandKeepsBroadBandNoiseOutOfTheCentroid) {
   // A slow oscillation (ω = 0.3, amplitude 1) under white noise of std 1 up to the Nyquist
   // frequency 10π, like the collisional noise over a DEM run's oscillation: the whole

@@ -105,13 +105,23 @@ TEST(SeriesStatistics, NoiseMaximaAreNotAFrequency) {
   }
 }
 
-TEST(SeriesStatistics, TheBandPicksTheLargestPeakWithinIt) {
-  // x = 0.5 sin(0.7 t) + 2 sin(4.1 t): the largest peak is 4.1, the largest below ω = 2 is 0.7.
+namespace {
+
+// 0.5 sin(0.7 t) + 2 sin(ω t), 8000 samples at Δt = 0.05: a weak slow line under a strong one.
+std::vector<double> slow_and_strong_line(double omega) {
   std::vector<double> x;
   for (int i = 0; i < 8000; ++i) {
     const double t = 0.05 * i;
-    x.push_back(0.5 * std::sin(0.7 * t) + 2.0 * std::sin(4.1 * t));
+    x.push_back(0.5 * std::sin(0.7 * t) + 2.0 * std::sin(omega * t));
   }
+  return x;
+}
+
+}  // namespace
+
+TEST(SeriesStatistics, TheBandPicksTheLargestPeakWithinIt) {
+  // x = 0.5 sin(0.7 t) + 2 sin(4.1 t): the largest peak is 4.1, the largest below ω = 2 is 0.7.
+  const std::vector<double> x = slow_and_strong_line(4.1);
   const auto whole = rheochaos::analysis::series_statistics(x, 0.05);
   ASSERT_TRUE(whole.omega.has_value());
   EXPECT_NEAR(*whole.omega, 4.1, 3 * whole.omega_err);
@@ -136,11 +146,7 @@ TEST(SeriesStatistics, TheBandPicksTheLargestPeakWithinIt) {
 TEST(SeriesStatistics, TheSamplingCheckJudgesTheBandsPeak) {
   // 0.5 sin(0.7 t) + 2 sin(7 t) at Δt = 0.05: the fast line's period spans 18 samples (fewer
   // than 20: a warning); below ω = 2 the slow line's spans 180, and the check is about it.
-  std::vector<double> x;
-  for (int i = 0; i < 8000; ++i) {
-    const double t = 0.05 * i;
-    x.push_back(0.5 * std::sin(0.7 * t) + 2.0 * std::sin(7.0 * t));
-  }
+  const std::vector<double> x = slow_and_strong_line(7.0);
   const auto whole = rheochaos::analysis::series_statistics(x, 0.05);
   ASSERT_TRUE(whole.sampling_warning.has_value());
   EXPECT_NE(whole.sampling_warning->find("too coarsely"), std::string::npos) << *whole.sampling_warning;

@@ -186,7 +186,8 @@ void build_pair_list(const Particles& p, const Box& box, double skin, PairList& 
   detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
-    const int t = detail::team_enter(&fork);
+    detail::team_enter(&fork);
+    const int t = detail::team_thread();
     std::vector<Key>& out = buffers[static_cast<std::size_t>(t)];
     out.reserve(static_cast<std::size_t>(4 * n / static_cast<std::size_t>(nt) + 16));
     std::vector<std::uint32_t> mine;

@@ -794,7 +794,8 @@ void Simulation::integrate_first_half() {
   detail::team_fork(&fork);
 #pragma omp parallel num_threads(nt)
   {
-    const int t = detail::team_enter(&fork);
+    detail::team_enter(&fork);
+    const int t = detail::team_thread();
     double mine = 0.0;
 #pragma omp for schedule(static) nowait
     for (std::ptrdiff_t i = 0; i < n; ++i) mine = std::max(mine, kick_drift<false>(k, d, i));

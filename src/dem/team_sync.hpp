@@ -9,7 +9,8 @@
 //   detail::team_fork(&fork);
 //   #pragma omp parallel
 //   {
-//     const int thread = detail::team_enter(&fork);  // first statement
+//     detail::team_enter(&fork);            // first statement
+//     const int thread = detail::team_thread();
 //     … detail::team_release(&barrier);
 //     #pragma omp barrier
 //     detail::team_acquire(&barrier); …
@@ -68,8 +69,7 @@ inline bool& ignoring_reads() {
 }
 #endif
 
-// Returns the calling thread's number in the team.
-inline int team_enter(const void* token) {
+inline void team_enter(const void* token) {
 #if defined(__SANITIZE_THREAD__)
   if (team_thread() == 0) {
     AnnotateIgnoreWritesEnd(__FILE__, __LINE__);
@@ -79,7 +79,6 @@ inline int team_enter(const void* token) {
   }
 #endif
   team_acquire(token);
-  return team_thread();
 }
 
 inline void team_leave(const void* token) {

@@ -33,7 +33,16 @@ inline constexpr int exit_failure = 1;
 // The whole command line: parse, apply --config, run the selected command. Every exception
 // ends as one line "rheochaos: error: …" on stderr and exit 1 or 2 (main() is this).
 int run_cli(int argc, char** argv);
-// Adds every subcommand to `app` (run_cli's tree; tests walk it).
+// A top-level command: its name and the function that adds it, with its subcommands, to the tree.
+struct TopLevelCommand {
+  const char* name;
+  void (*add)(CLI::App& app, Registry& registry);
+};
+// Every top-level command, in the order `rheochaos --help` lists them. run_cli adds only the one
+// named on the command line (adding all ~300 options costs more than most bad-input runs: CLI11
+// compares each new option with every earlier one), and all of them for --help or no command.
+const std::vector<TopLevelCommand>& top_level_commands();
+// Adds every subcommand to `app` (run_cli's tree for --help; tests walk it).
 void register_commands(CLI::App& app, Registry& registry);
 
 using CommonOptions = options::CommonRequest;

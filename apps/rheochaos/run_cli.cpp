@@ -1,8 +1,10 @@
 // rheochaos — command-line front end of the library. Thin by design: parse options, call the
 // library, print or write results. Exit codes: 0 ok, 1 computation failed, 2 bad input.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
+#include <string_view>
 
 #include "commands.hpp"
 #include "rheochaos/options/option_file.hpp"
@@ -26,17 +28,17 @@ int error(std::string message, int code) {
 
 }  // namespace
 
+const std::vector<TopLevelCommand>& top_level_commands() {
+  static const std::vector<TopLevelCommand> commands{
+      {"flowcurve", register_flowcurve}, {"stability", register_stability}, {"phase-diagram", register_phase_diagram},
+      {"dem", register_dem},             {"integrate", register_integrate}, {"spectrum", register_spectrum},
+      {"lyapunov", register_lyapunov},   {"classify", register_classify},   {"fit", register_fit},
+      {"sweep", register_sweep}};
+  return commands;
+}
+
 void register_commands(CLI::App& app, Registry& registry) {
-  register_flowcurve(app, registry);
-  register_stability(app, registry);
-  register_phase_diagram(app, registry);
-  register_dem(app, registry);
-  register_integrate(app, registry);
-  register_spectrum(app, registry);
-  register_lyapunov(app, registry);
-  register_classify(app, registry);
-  register_fit(app, registry);
-  register_sweep(app, registry);
+  for (const auto& command : top_level_commands()) command.add(app, registry);
 }
 
 int run_cli(int argc, char** argv) {
@@ -47,13 +49,16 @@ int run_cli(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   Registry registry;
-  register_commands(app, registry);
-
   if (argc > 1 && argv[1][0] != '-') {
-    const auto top_level = app.get_subcommands([&](const CLI::App* sub) { return sub->get_name() == argv[1]; });
-    if (top_level.empty()) {
+    const auto& commands = top_level_commands();
+    const auto named = std::find_if(commands.begin(), commands.end(),
+                                    [&](const TopLevelCommand& c) { return c.name == std::string_view(argv[1]); });
+    if (named == commands.end()) {
       return error("unknown command '" + std::string(argv[1]) + "' (see rheochaos --help)", exit_bad_input);
     }
+    named->add(app, registry);
+  } else {
+    register_commands(app, registry);
   }
   const Command* selected = nullptr;
   try {

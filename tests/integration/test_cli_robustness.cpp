@@ -186,6 +186,44 @@ TEST_P(EveryOption, BadValuesEndAsOneLineErrorWithExitTwo) {
 INSTANTIATE_TEST_SUITE_P(Commands, EveryOption, ::testing::ValuesIn(command_tree()),
                          [](const ::testing::TestParamInfo<CommandInfo>& p) { return label(p.param); });
 
+// run_cli adds only the command named on the command line: each name must add exactly that
+// command (a wrong pairing in the table would run another command's options under the name).
+TEST(CliRegistration, EachTopLevelNameAddsExactlyItsCommand) {
+  for (const auto& command : rheochaos::cli::top_level_commands()) {
+    CLI::App app;
+    rheochaos::cli::Registry registry;
+    command.add(app, registry);
+    const auto subs = app.get_subcommands([](const CLI::App*) { return true; });
+    ASSERT_EQ(subs.size(), 1u) << command.name;
+    EXPECT_EQ(subs.front()->get_name(), command.name);
+    EXPECT_FALSE(registry.empty()) << command.name;
+  }
+  CLI::App all;
+  rheochaos::cli::Registry registry;
+  rheochaos::cli::register_commands(all, registry);
+  EXPECT_EQ(all.get_subcommands([](const CLI::App*) { return true; }).size(),
+            rheochaos::cli::top_level_commands().size());
+}
+
+TEST(CliRegistration, AnUnknownCommandIsOneLineNamingIt) {
+  const auto dir = temp_dir("robust-unknown");
+  const auto r = run_in_process({"flowcurv", "--phi", "0.8"}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "rheochaos: error: unknown command 'flowcurv' (see rheochaos --help)\n");
+  EXPECT_TRUE(r.out.empty());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliRegistration, HelpListsEveryCommand) {
+  const auto dir = temp_dir("robust-help");
+  const auto r = run_in_process({"--help"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& command : rheochaos::cli::top_level_commands()) {
+    EXPECT_NE(r.out.find(std::string("  ") + command.name), std::string::npos) << command.name << "\n" << r.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // The cases of the issue through the real binary: exit code and stderr as a user sees them.
 TEST(CliRobustness, EmptyLengthListMeansNoFiniteSizesInTomlAndOnTheCommandLine) {
   const auto dir = temp_dir("robust-length");

@@ -5,7 +5,8 @@
 #
 #   scripts/dem_oscillation_loop.sh run OUT N PHI SIGMA T_END [BIN]
 #                  one long `dem stress` run (frozen rough bottom, rigid top layer driven by
-#                  sigma*Lx, its disks' mass; no rate feedback), seed 1, dt 0.05, sampled every
+#                  sigma*Lx, its disks' mass; no rate feedback), seed 1 (SEED=k in the
+#                  environment: seed k, directory suffix _seedk), dt 0.05, sampled every
 #                  time unit, checkpoint every 2000: resumable — a run that stopped (or a
 #                  later T_END) continues from OUT/NAME/checkpoint.h5, a finished one is skipped
 #   scripts/dem_oscillation_loop.sh runs OUT [BIN]
@@ -23,7 +24,9 @@ here=$(dirname "$0")
 
 run() {  # run OUT N PHI SIGMA T_END [BIN]
   local out=$1 n=$2 phi=$3 sigma=$4 t_end=$5 bin=${6:-build/bin/rheochaos}
+  local seed=${SEED:-1}
   local dir=$out/osc_phi${phi}_N${n}_sigma$sigma
+  [[ $seed == 1 ]] || dir=${dir}_seed$seed
   mkdir -p "$out"
   if [[ -f $dir/summary.json ]] && grep -q '"stopped": *false' "$dir/summary.json" &&
      /usr/bin/python3 -c "import json,sys; sys.exit(0 if json.load(open('$dir/summary.json'))['t_end'] >= $t_end else 1)"; then
@@ -33,7 +36,7 @@ run() {  # run OUT N PHI SIGMA T_END [BIN]
   [[ -f $dir/checkpoint.h5 ]] && mode=(--resume)
   echo "$(date -u +%H:%M:%S) start $dir ${mode[*]}"
   nice -n 19 "$bin" dem stress --threads 1 "${mode[@]}" --output "$dir" --particles "$n" --phi "$phi" \
-    --seed 1 --dt 0.05 --sigma "$sigma" --t-end "$t_end" --sample-every 20 --checkpoint-time 2000 \
+    --seed "$seed" --dt 0.05 --sigma "$sigma" --t-end "$t_end" --sample-every 20 --checkpoint-time 2000 \
     --json > "$dir.json" 2> "$dir.stderr" || { echo "failed $dir (see $dir.stderr)" >&2; return 1; }
   echo "$(date -u +%H:%M:%S) end $dir"
 }

@@ -374,7 +374,8 @@ def summary(result):
             if mid.get("omega_peak_dem"):
                 text += f", ω {fmt(om[1])} [{fmt(om[0])}, {fmt(om[2])}]"
             cells.append(text)
-        lines.append(f"| {g['phi']}, {g['sigma']:g}, {g['particles']}, {g['t_end']:.0f} | {fmt(d['mean_gdot'])}, "
+        seed = f", seed {name.rsplit('_seed', 1)[1]}" if "_seed" in name else ""
+        lines.append(f"| {g['phi']}, {g['sigma']:g}, {g['particles']}, {g['t_end']:.0f}{seed} | {fmt(d['mean_gdot'])}, "
                      f"{fmt(d['std_gdot'])} ({d['t_start']:.0f}–{d['t_end']:.0f}) | {fmt(w.get('omega_peak'))}; "
                      f"{fmt(ws.get('omega_peak'))} | {blocks} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

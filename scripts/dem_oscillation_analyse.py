@@ -154,7 +154,9 @@ def model_prediction(binary, rc, fit, g, gammas, data, tmp, dem_rate):
                 ts = read_csv(d / "time_series.csv")
                 keep = ts["t"] > MODEL_TRANSIENT
                 mean, std = float(ts["mean_gdot"][keep].mean()), float(ts["mean_gdot"][keep].std())
-                row.update(oscillating=bool(std > max(1e-3 * abs(mean), 1e-9)),
+                # (model units: a jammed or steady run's rounding noise reaches 5e-8, the
+                # oscillating runs here have std >= 2.6e-3)
+                row.update(oscillating=bool(std > max(1e-3 * abs(mean), 1e-6)),
                            mean_gdot_dem=mean * u["rate_unit"],
                            std_gdot_dem=float(ts["mean_gdot"][keep].std()) * u["rate_unit"],
                            omega_peak_dem=(sp["omega_peak"] / u["time_unit"] if sp.get("omega_peak") else None),
@@ -355,16 +357,16 @@ def fmt(x, digits=2):
 
 def summary(result):
     """The comparison as a Markdown table (oscillation.txt)."""
-    lines = ["| run (φ, σ, N, t) | DEM ⟨γ̇⟩, std (window) | DEM Welch peak ω (γ̇; σ_xy) | blocks: ω ± err (γ̇; σ_xy) |"
+    lines = ["| run (φ, σ, N, t) | DEM ⟨γ̇⟩, std (window) | DEM Welch peak ω (γ̇; σ_xy) | blocks: ω ± err (of γ̇, σ_xy where a maximum exists) |"
              " model, fit B's law | model, own a | model, a matched to the DEM's ⟨γ̇⟩ |",
              "|---|---|---|---|---|---|---|"]
     for name, r in result["runs"].items():
         g, d, m = r["geometry"], r["dem"], r["model"]
         w, ws, bl = d.get("welch", {}), d.get("welch_sigma_xy", {}), d.get("blocks", {})
         blocks = "; ".join(
-            f"{fmt(b['omega_mean'])} ± {fmt(b['omega_err'], 1)} ({'shared' if b['shared'] else 'not shared'}"
+            f"{column} {fmt(b['omega_mean'])} ± {fmt(b['omega_err'], 1)} ({'shared' if b['shared'] else 'not shared'}"
             f"{'' if b['listed_peak'] else ', around the maximum ' + fmt(b['omega_window'])})"
-            for b in (bl.get("mean_gdot"), bl.get("sigma_xy")) if b) or "—"
+            for column, b in (("γ̇", bl.get("mean_gdot")), ("σ_xy", bl.get("sigma_xy"))) if b) or "—"
         cells = []
         for law in LAWS:
             rows = m["laws"][law]
